@@ -1,0 +1,105 @@
+#include "structure/newmark.h"
+
+#include <deal.II/base/timer.h>
+
+namespace floe::structure
+{
+  using namespace dealii;
+
+  NewmarkIntegrator::NewmarkIntegrator(const ElasticModel &model, const double time_step,
+                                       const double hht_alpha, const double mass_damping,
+                                       const double stiffness_damping)
+    : model_(model)
+    , dt_(time_step)
+    , alpha_(hht_alpha)
+    , beta_(0.25 * (1.0 + hht_alpha) * (1.0 + hht_alpha))
+    , gamma_(0.5 + hht_alpha)
+    , mass_damping_(mass_damping)
+    , stiffness_damping_(stiffness_damping)
+    , solver_(control_)
+  {
+    Timer timer;
+    // K_eff = M / (beta dt^2) + (1 - alpha) (gamma / (beta dt) C + K), C = a M + b K.
+    const double c0 = 1.0 / (beta_ * dt_ * dt_), c3 = gamma_ / (beta_ * dt_);
+    effective_.copy_from(model.mass_matrix());
+    effective_ *= c0 + (1.0 - alpha_) * c3 * mass_damping_;
+    effective_.add((1.0 - alpha_) * (1.0 + c3 * stiffness_damping_), model.stiffness_matrix());
+    solver_.initialize(effective_);
+    factorization_seconds_ = timer.wall_time();
+    for (FeVector *x : {&u_, &v_, &a_, &f_, &rhs_, &y_mass_, &y_stiffness_, &u_next_})
+      *x = model.make_vector();
+  }
+
+  void
+  NewmarkIntegrator::set_state(const FeVector &u, const FeVector &v, const FeVector &f)
+  {
+    u_ = u, v_ = v, f_ = f;
+    // M a = f - C v - K u.
+    rhs_ = f;
+    model_.stiffness_matrix().vmult(y_stiffness_, u);
+    rhs_ -= y_stiffness_;
+    if (mass_damping_ != 0.0 || stiffness_damping_ != 0.0)
+      {
+        model_.mass_matrix().vmult(y_mass_, v);
+        rhs_.add(-mass_damping_, y_mass_);
+        model_.stiffness_matrix().vmult(y_stiffness_, v);
+        rhs_.add(-stiffness_damping_, y_stiffness_);
+      }
+    model_.constraints().set_zero(rhs_);
+    SolverControl control;
+    TrilinosWrappers::SolverDirect mass_solver(control);
+    mass_solver.initialize(model_.mass_matrix());
+    mass_solver.solve(a_, rhs_);
+    model_.constraints().set_zero(a_);
+  }
+
+  void
+  NewmarkIntegrator::advance(const FeVector &f_next)
+  {
+    const double c0 = 1.0 / (beta_ * dt_ * dt_), c1 = 1.0 / (beta_ * dt_), c2 = 0.5 / beta_ - 1.0;
+    const double c3 = gamma_ / (beta_ * dt_), c4 = 1.0 - gamma_ / beta_, c5 = dt_ * (1.0 - 0.5 * gamma_ / beta_);
+    // The damping terms' known part w (C w enters the right-hand side), then
+    // rhs = (1 - alpha) f_n+1 + alpha f_n + M y_M + K y_K.
+    FeVector &w = u_next_;
+    w.equ(c3, u_);
+    w.add(-c4, v_, -c5, a_);
+    w *= 1.0 - alpha_;
+    w.add(-alpha_, v_);
+    y_mass_.equ(c0, u_);
+    y_mass_.add(c1, v_, c2, a_);
+    y_mass_.add(mass_damping_, w);
+    y_stiffness_.equ(stiffness_damping_, w);
+    y_stiffness_.add(-alpha_, u_);
+
+    model_.mass_matrix().vmult(rhs_, y_mass_);
+    model_.stiffness_matrix().vmult_add(rhs_, y_stiffness_);
+    rhs_.add(1.0 - alpha_, f_next, alpha_, f_);
+    model_.constraints().set_zero(rhs_);
+    solver_.solve(u_next_, rhs_);
+
+    // a_n+1 = c0 (u_n+1 - u_n) - c1 v_n - c2 a_n; v_n+1 = v_n + dt ((1 - gamma) a_n + gamma a_n+1).
+    FeVector &du = y_mass_;
+    du.equ(1.0, u_next_);
+    du.add(-1.0, u_);
+    external_work_ += 0.5 * (f_ * du + f_next * du);
+    FeVector &a_next = y_stiffness_;
+    a_next.equ(c0, du);
+    a_next.add(-c1, v_, -c2, a_);
+    v_.add(dt_ * (1.0 - gamma_), a_, dt_ * gamma_, a_next);
+    a_ = a_next;
+    u_.swap(u_next_);
+    f_ = f_next;
+  }
+
+  double
+  NewmarkIntegrator::kinetic_energy() const
+  {
+    return 0.5 * quadratic_form(model_.mass_matrix(), v_);
+  }
+
+  double
+  NewmarkIntegrator::strain_energy() const
+  {
+    return 0.5 * quadratic_form(model_.stiffness_matrix(), u_);
+  }
+} // namespace floe::structure

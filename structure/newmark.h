@@ -1,0 +1,48 @@
+#pragma once
+// Implicit time integration of M u'' + C u' + K u = f (physics.md section 7) with the HHT-alpha
+// method; alpha = 0 is Newmark's average acceleration (unconditionally stable, no numerical
+// damping: the free undamped system keeps its energy exactly), alpha in (0, 1/3] damps the
+// highest frequencies. C = a M + b K (Rayleigh). The time step is fixed, so the effective matrix
+// is constant: it is factorized once (sparse direct, Trilinos Amesos) and every step costs two
+// sparse products and one pair of triangular solves.
+#include "structure/elastic_model.h"
+
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
+
+namespace floe::structure
+{
+  class NewmarkIntegrator
+  {
+  public:
+    /// @p time_step [s]; @p hht_alpha in [0, 1/3]; Rayleigh @p mass_damping a [1/s] and
+    /// @p stiffness_damping b [s].
+    NewmarkIntegrator(const ElasticModel &model, double time_step, double hht_alpha,
+                      double mass_damping, double stiffness_damping);
+
+    /// Starts from u, v under the load f (the acceleration follows from the equation of motion).
+    void set_state(const FeVector &u, const FeVector &v, const FeVector &f);
+
+    /// One step to t + dt with the load @p f_next at the end of the step.
+    void advance(const FeVector &f_next);
+
+    const FeVector &displacement() const { return u_; }
+    const FeVector &velocity() const { return v_; }
+    double time_step() const { return dt_; }
+
+    double kinetic_energy() const; ///< v^T M v / 2 [J]
+    double strain_energy() const;  ///< u^T K u / 2 [J]
+    /// Work of the loads so far, sum of (f_n + f_n+1)/2 . (u_n+1 - u_n) [J].
+    double external_work() const { return external_work_; }
+    double factorization_seconds() const { return factorization_seconds_; }
+
+  private:
+    const ElasticModel &model_;
+    double dt_, alpha_, beta_, gamma_, mass_damping_, stiffness_damping_;
+    dealii::TrilinosWrappers::SparseMatrix effective_;
+    dealii::SolverControl                  control_;
+    dealii::TrilinosWrappers::SolverDirect solver_;
+    FeVector u_, v_, a_, f_, rhs_, y_mass_, y_stiffness_, u_next_;
+    double   external_work_ = 0.0, factorization_seconds_ = 0.0;
+  };
+} // namespace floe::structure

@@ -1,0 +1,275 @@
+#include "structure/structure_model.h"
+
+#include "dem/input_error.h"
+
+#include "structure/elastic_model.h"
+#include "structure/modal.h"
+#include "structure/newmark.h"
+#include "structure/shell_mesh.h"
+#include "structure/surface.h"
+
+#include <deal.II/base/timer.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/grid/tria.h>
+
+namespace floe::structure
+{
+  using namespace dealii;
+
+  struct Structure::Geometry
+  {
+    explicit Geometry(const StructureParameters &parameters) : mapping(parameters.fe_degree)
+    {
+      make_shell_mesh(cone_shell(parameters), triangulation);
+      surface = triangulate_boundary(triangulation, mapping, boundary::wetted, parameters.surface_subdivisions);
+    }
+    Triangulation<3>     triangulation;
+    MappingQ<3>          mapping;
+    SurfaceTriangulation surface;
+  };
+
+  Structure::Structure(const StructureMode mode, const StructureParameters &parameters, const double time_step)
+    : mode_(mode)
+    , time_step_(time_step)
+    , geometry_(std::make_unique<Geometry>(parameters))
+  {}
+
+  Structure::~Structure() = default;
+
+  const std::vector<Eigen::Vector3d> &
+  Structure::surface_vertices() const
+  {
+    return geometry_->surface.vertices;
+  }
+
+  const std::vector<Structure::Triangle> &
+  Structure::surface_triangles() const
+  {
+    return geometry_->surface.triangles;
+  }
+
+  std::size_t
+  Structure::n_fe_cells() const
+  {
+    return geometry_->triangulation.n_active_cells();
+  }
+
+  void
+  Structure::advance(const std::vector<Eigen::Vector3d> &)
+  {
+    time_ += time_step_;
+  }
+
+  void
+  Structure::surface_motion(std::vector<Eigen::Vector3d> &displacement, std::vector<Eigen::Vector3d> &velocity) const
+  {
+    displacement.assign(surface_vertices().size(), rigid_velocity_ * time_);
+    velocity.assign(surface_vertices().size(), rigid_velocity_);
+  }
+
+  bool
+  Structure::write_vtu(const std::string &) const
+  {
+    return false;
+  }
+
+  namespace
+  {
+    /// What the elastic and the modal structure share: the FE model on the cone's mesh, its
+    /// modes, Rayleigh damping fitted to them, and the map to the surface vertices.
+    struct FiniteElementStructure
+    {
+      FiniteElementStructure(const Triangulation<3> &triangulation, const Mapping<3> &mapping,
+                             const SurfaceTriangulation &surface, const StructureParameters &p)
+        : model(triangulation, mapping, p.fe_degree, p.material, supports(p))
+      {
+        Timer timer;
+        modes        = compute_modes(model, std::max(2u, p.n_modes));
+        mode_seconds = timer.wall_time();
+        const std::vector<double> f = modes.frequencies_hz();
+        std::tie(mass_damping, stiffness_damping) = p.damping.coefficients(
+          p.damping.frequency_1 > 0.0 ? p.damping.frequency_1 : f[0],
+          p.damping.frequency_2 > 0.0 ? p.damping.frequency_2 : f[1]);
+        to_surface = model.interpolation(surface.vertex_points);
+      }
+
+      static Supports supports(const StructureParameters &p)
+      {
+        Supports s;
+        if (p.foundation_stiffness > 0.0)
+          s.springs = boundary::foundation, s.spring_stiffness = p.foundation_stiffness;
+        else
+          s.clamped = boundary::foundation;
+        s.mass_boundary = boundary::top;
+        s.lumped_mass   = p.top_mass;
+        return s;
+      }
+
+      ElasticModel         model;
+      Modes                modes;
+      double               mode_seconds = 0.0, mass_damping = 0.0, stiffness_damping = 0.0;
+      SurfaceInterpolation to_surface;
+    };
+
+    class ElasticStructure : public Structure
+    {
+    public:
+      ElasticStructure(const StructureParameters &p, const double dt)
+        : Structure(StructureMode::elastic, p, dt)
+        , fe_(geometry_->triangulation, geometry_->mapping, geometry_->surface, p)
+        , integrator_(fe_.model, dt, p.integration.hht_alpha, fe_.mass_damping, fe_.stiffness_damping)
+        , load_(fe_.model.make_vector())
+      {}
+
+      void advance(const std::vector<Eigen::Vector3d> &vertex_loads) override
+      {
+        Timer timer;
+        load_ = 0.0;
+        fe_.to_surface.add_point_forces(vertex_loads, load_);
+        integrator_.advance(load_);
+        time_ += time_step_;
+        step_seconds_ += timer.wall_time();
+        ++n_steps_;
+      }
+
+      void surface_motion(std::vector<Eigen::Vector3d> &displacement,
+                          std::vector<Eigen::Vector3d> &velocity) const override
+      {
+        fe_.to_surface.evaluate(integrator_.displacement(), displacement);
+        fe_.to_surface.evaluate(integrator_.velocity(), velocity);
+      }
+
+      StructureEnergy energy() const override
+      {
+        return {integrator_.kinetic_energy(), integrator_.strain_energy(), integrator_.external_work()};
+      }
+      std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
+      StructureCost cost() const override
+      {
+        return {fe_.model.n_dofs(), fe_.model.assembly_seconds(), integrator_.factorization_seconds(),
+                fe_.mode_seconds, step_seconds_, n_steps_};
+      }
+      bool write_vtu(const std::string &file) const override
+      {
+        fe_.model.write_vtu(file, integrator_.displacement(), integrator_.velocity());
+        return true;
+      }
+
+    private:
+      FiniteElementStructure fe_;
+      NewmarkIntegrator      integrator_;
+      FeVector               load_;
+      double                 step_seconds_ = 0.0;
+      unsigned long          n_steps_      = 0;
+    };
+
+    class ModalStructure : public Structure
+    {
+    public:
+      ModalStructure(const StructureParameters &p, const double dt)
+        : Structure(StructureMode::modal, p, dt)
+        , fe_(geometry_->triangulation, geometry_->mapping, geometry_->surface, p)
+        , integrator_(kept(fe_.modes.omega, p.n_modes), damping_ratios(kept(fe_.modes.omega, p.n_modes)), dt)
+        , modal_force_(integrator_.n_modes())
+      {
+        shapes_at_surface_.resize(integrator_.n_modes());
+        for (std::size_t i = 0; i < integrator_.n_modes(); ++i)
+          fe_.to_surface.evaluate(fe_.modes.shapes[i], shapes_at_surface_[i]);
+      }
+
+      void advance(const std::vector<Eigen::Vector3d> &vertex_loads) override
+      {
+        Timer timer;
+        const std::vector<double> q_before = integrator_.coordinates();
+        for (std::size_t i = 0; i < integrator_.n_modes(); ++i)
+          {
+            double f = 0.0;
+            for (std::size_t v = 0; v < vertex_loads.size(); ++v)
+              f += shapes_at_surface_[i][v].dot(vertex_loads[v]);
+            modal_force_[i] = f;
+          }
+        integrator_.advance(modal_force_);
+        for (std::size_t i = 0; i < integrator_.n_modes(); ++i)
+          external_work_ += modal_force_[i] * (integrator_.coordinates()[i] - q_before[i]);
+        time_ += time_step_;
+        step_seconds_ += timer.wall_time();
+        ++n_steps_;
+      }
+
+      void surface_motion(std::vector<Eigen::Vector3d> &displacement,
+                          std::vector<Eigen::Vector3d> &velocity) const override
+      {
+        displacement.assign(surface_vertices().size(), Eigen::Vector3d::Zero());
+        velocity.assign(surface_vertices().size(), Eigen::Vector3d::Zero());
+        for (std::size_t i = 0; i < integrator_.n_modes(); ++i)
+          for (std::size_t v = 0; v < displacement.size(); ++v)
+            {
+              displacement[v] += integrator_.coordinates()[i] * shapes_at_surface_[i][v];
+              velocity[v] += integrator_.rates()[i] * shapes_at_surface_[i][v];
+            }
+      }
+
+      StructureEnergy energy() const override
+      {
+        return {integrator_.kinetic_energy(), integrator_.strain_energy(), external_work_};
+      }
+      std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
+      StructureCost cost() const override
+      {
+        return {integrator_.n_modes(), fe_.model.assembly_seconds(), 0.0, fe_.mode_seconds, step_seconds_, n_steps_};
+      }
+      bool write_vtu(const std::string &file) const override
+      {
+        FeVector u = fe_.model.make_vector(), v = fe_.model.make_vector();
+        for (std::size_t i = 0; i < integrator_.n_modes(); ++i)
+          {
+            u.add(integrator_.coordinates()[i], fe_.modes.shapes[i]);
+            v.add(integrator_.rates()[i], fe_.modes.shapes[i]);
+          }
+        fe_.model.write_vtu(file, u, v);
+        return true;
+      }
+
+    private:
+      static std::vector<double> kept(const std::vector<double> &omega, const unsigned int n)
+      {
+        return {omega.begin(), omega.begin() + std::min<std::size_t>(n, omega.size())};
+      }
+      /// zeta_i = a / (2 omega_i) + b omega_i / 2 from the Rayleigh coefficients.
+      std::vector<double> damping_ratios(const std::vector<double> &omega) const
+      {
+        std::vector<double> zeta;
+        for (const double w : omega)
+          zeta.push_back(0.5 * fe_.mass_damping / w + 0.5 * fe_.stiffness_damping * w);
+        return zeta;
+      }
+
+      FiniteElementStructure                    fe_;
+      ModalIntegrator                           integrator_;
+      std::vector<double>                       modal_force_;
+      std::vector<std::vector<Eigen::Vector3d>> shapes_at_surface_; ///< [mode][vertex]
+      double                                    external_work_ = 0.0, step_seconds_ = 0.0;
+      unsigned long                             n_steps_ = 0;
+    };
+  } // namespace
+
+  std::unique_ptr<Structure>
+  Structure::make(const StructureParameters &parameters, const double time_step,
+                  const Eigen::Vector3d &rigid_velocity)
+  {
+    parameters.check();
+    dem::require_positive("Run/time_step (structure)", time_step, "s");
+    switch (parameters.mode)
+      {
+        case StructureMode::elastic:
+          return std::make_unique<ElasticStructure>(parameters, time_step);
+        case StructureMode::modal:
+          return std::make_unique<ModalStructure>(parameters, time_step);
+        case StructureMode::rigid:
+          break;
+      }
+    std::unique_ptr<Structure> rigid(new Structure(StructureMode::rigid, parameters, time_step));
+    rigid->rigid_velocity_ = rigid_velocity;
+    return rigid;
+  }
+} // namespace floe::structure

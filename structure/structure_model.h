@@ -1,0 +1,80 @@
+#pragma once
+// The structure as the coupling sees it: a wetted surface (a triangle mesh in the rest
+// configuration) that takes loads at its vertices and returns the vertices' motion, in one of
+// three modes behind one interface. `rigid` builds the cone's mesh and surface only, no
+// finite-element system (the study's set-up; it may move with a prescribed velocity); `elastic`
+// is the full FE model integrated by HHT-alpha / Newmark; `modal` keeps the FE model's first
+// modes. This header speaks Eigen only, so that its users compile without deal.II.
+#include "structure/structure_parameters.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace floe::structure
+{
+  /// Energies of the structure [J].
+  struct StructureEnergy
+  {
+    double kinetic       = 0.0;
+    double strain        = 0.0;
+    double external_work = 0.0; ///< work of the applied loads, as the structure integrated it
+  };
+
+  /// Set-up and running costs [s] and size.
+  struct StructureCost
+  {
+    std::size_t   dofs = 0;
+    double        assembly = 0.0, factorization = 0.0, modes = 0.0, steps = 0.0;
+    unsigned long n_steps = 0;
+  };
+
+  class Structure
+  {
+  public:
+    using Triangle = std::array<std::uint32_t, 3>;
+
+    /// Builds the structure of @p parameters (checked first: throws dem::InputError). The time
+    /// step of the structure is fixed here (elastic: the effective matrix is factorized for it).
+    /// @p rigid_velocity: the rigid mode's prescribed motion [m/s].
+    static std::unique_ptr<Structure> make(const StructureParameters &parameters, double time_step,
+                                           const Eigen::Vector3d &rigid_velocity = Eigen::Vector3d::Zero());
+    virtual ~Structure();
+
+    StructureMode mode() const { return mode_; }
+    double        time_step() const { return time_step_; }
+    double        time() const { return time_; }
+
+    const std::vector<Eigen::Vector3d> &surface_vertices() const; ///< rest positions [m]
+    const std::vector<Triangle>        &surface_triangles() const;
+    std::size_t                         n_fe_cells() const;
+
+    /// One structural step under the loads @p vertex_loads [N] (the force on the structure at
+    /// each surface vertex), held constant over the step.
+    virtual void advance(const std::vector<Eigen::Vector3d> &vertex_loads);
+
+    /// The surface vertices' displacement [m] and velocity [m/s] now.
+    virtual void surface_motion(std::vector<Eigen::Vector3d> &displacement,
+                                std::vector<Eigen::Vector3d> &velocity) const;
+
+    virtual StructureEnergy     energy() const { return {}; }
+    virtual std::vector<double> natural_frequencies() const { return {}; } ///< [Hz]
+    virtual StructureCost       cost() const { return {}; }
+    /// Writes the deformed structure with its stress (.vtu); false where there is nothing to
+    /// write beyond the surface (rigid).
+    virtual bool write_vtu(const std::string &file) const;
+
+  protected:
+    struct Geometry; ///< the deal.II mesh, mapping and surface
+    Structure(StructureMode mode, const StructureParameters &parameters, double time_step);
+
+    StructureMode             mode_;
+    double                    time_step_, time_ = 0.0;
+    std::unique_ptr<Geometry> geometry_;
+    Eigen::Vector3d           rigid_velocity_ = Eigen::Vector3d::Zero();
+  };
+} // namespace floe::structure

@@ -1,0 +1,75 @@
+#pragma once
+// What a scene says about its structure (physics.md section 7, cases.md sections 2 and 3): the
+// cone-and-shaft geometry, the wall, the finite-element resolution, the material, the supports,
+// damping and time integration, and which of the three modes runs. Plain data with a range check
+// that names every parameter; no deal.II, so that the scene reader and the coupling build fast.
+#include "structure/cone_geometry.h"
+
+#include <string>
+
+namespace floe::structure
+{
+  /// rigid: the study's fixed surface, no finite-element system; elastic: the full FE model;
+  /// modal: the FE model reduced to its first modes, each integrated exactly.
+  enum class StructureMode
+  {
+    rigid,
+    elastic,
+    modal
+  };
+
+  StructureMode parse_structure_mode(const std::string &name); ///< "rigid" | "elastic" | "modal"
+  std::string   to_string(StructureMode mode);
+
+  /// Isotropic linear elastic solid [SI].
+  struct ElasticMaterial
+  {
+    double youngs_modulus = 2.0e11; ///< E [Pa]
+    double poisson_ratio  = 0.3;    ///< nu [-], in (-1, 0.5)
+    double density        = 7850.0; ///< rho [kg/m^3]
+
+    void   check(const std::string &section) const;
+    double lame_lambda() const; ///< E nu / ((1 + nu)(1 - 2 nu)) [Pa]
+    double shear_modulus() const; ///< E / (2 (1 + nu)) [Pa]
+  };
+
+  /// Time integration of the elastic model: Newmark's average acceleration (alpha = 0, no
+  /// numerical damping) or HHT-alpha with numerical dissipation alpha in (0, 1/3].
+  struct TimeIntegration
+  {
+    double hht_alpha = 0.0; ///< [-], in [0, 1/3]; 0 is Newmark's average acceleration
+  };
+
+  /// Rayleigh damping C = a M + b K fitted to two damping ratios at two frequencies.
+  struct RayleighDamping
+  {
+    double ratio_1 = 0.0, ratio_2 = 0.0;         ///< zeta at f_1 and f_2 [-], in [0, 1)
+    double frequency_1 = 0.0, frequency_2 = 0.0; ///< [Hz]; 0: the first / second natural frequency
+
+    /// a [1/s] and b [s] for the given frequencies [Hz] (both > 0 and distinct, or equal ratios).
+    std::pair<double, double> coefficients(double f_1, double f_2) const;
+  };
+
+  /// The structure of a scene.
+  struct StructureParameters
+  {
+    StructureMode mode = StructureMode::rigid;
+    ConeGeometry  cone;
+    double        wall_thickness          = 0.01; ///< normal to the wall [m]
+    unsigned int  cells_around            = 16;   ///< finite elements round the axis
+    unsigned int  cells_through_thickness = 1;
+    double        cell_length             = 0.05; ///< target element length along the wall [m]
+    unsigned int  fe_degree               = 2;    ///< Q_p elements (Q2: thin walls do not lock)
+    /// DEM triangles: each wetted FE face is cut into s x s quadrilaterals of two triangles.
+    unsigned int    surface_subdivisions = 5;
+    ElasticMaterial material;
+    double          foundation_stiffness = 0.0; ///< springs per area [Pa/m]; 0: clamped
+    double          top_mass             = 0.0; ///< lumped on the top face [kg]
+    RayleighDamping damping;
+    TimeIntegration integration;
+    unsigned int    n_modes = 6; ///< natural modes computed (and kept by the modal model)
+
+    /// Throws dem::InputError naming the parameter (under @p section) for impossible values.
+    void check(const std::string &section = "Structure") const;
+  };
+} // namespace floe::structure
