@@ -33,6 +33,7 @@ endif()
 
 add_subdirectory(dem)
 add_subdirectory(structure)
+add_subdirectory(coupling)
 add_subdirectory(cases)
 if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)

@@ -19,3 +19,4 @@ endfunction()
 
 add_subdirectory(dem)
 add_subdirectory(structure)
+add_subdirectory(coupling)

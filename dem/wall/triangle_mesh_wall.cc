@@ -261,6 +261,7 @@ namespace floe::dem
     triangles_   = std::move(parameters.triangles);
     vertex_velocities_.assign(vertices_.size(), parameters.velocity);
     triangle_forces_.assign(triangles_.size(), Vec3::Zero());
+    vertex_loads_.assign(vertices_.size(), Vec3::Zero());
     build_features();
     update_triangle_areas();
   }
@@ -590,13 +591,18 @@ namespace floe::dem
   TriangleMeshWall::sum_loads()
   {
     std::fill(triangle_forces_.begin(), triangle_forces_.end(), Vec3::Zero());
+    std::fill(vertex_loads_.begin(), vertex_loads_.end(), Vec3::Zero());
     total_force_      = Vec3::Zero();
     total_moment_     = Vec3::Zero();
     n_contacts_total_ = 0;
     for (std::size_t k = 0; k < candidate_particles_.size(); ++k)
       for (std::size_t a = candidate_offsets_[k]; a < candidate_offsets_[k] + n_contacts_[k]; ++a)
         {
-          triangle_forces_[contacts_[a].triangle] -= contacts_[a].force;
+          const Contact  &c = contacts_[a];
+          const Triangle &t = triangles_[c.triangle];
+          triangle_forces_[c.triangle] -= c.force;
+          for (int corner = 0; corner < 3; ++corner)
+            vertex_loads_[t[corner]] -= c.barycentric[corner] * c.force;
           total_force_ -= contacts_[a].force;
           total_moment_ -= contacts_[a].moment;
           ++n_contacts_total_;

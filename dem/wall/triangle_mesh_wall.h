@@ -21,8 +21,8 @@
 // particle: the same feature, or else the nearest previous contact point within half a radius, so
 // that a sphere sliding across triangles keeps its history.
 //
-// The force of every contact goes to its triangle (triangle_forces()), for the structure's load
-// and the pressure maps. The mesh moves rigidly with a velocity, or follows the structure through
+// The force of every contact goes to its triangle (triangle_forces()), for the pressure maps, and
+// to the triangle's vertices (vertex_loads()), for the structure's load. The mesh moves rigidly with a velocity, or follows the structure through
 // set_vertex_motion().
 //
 // Call order: prepare() once; update_candidates() at every neighbour-list rebuild (and whenever
@@ -102,6 +102,12 @@ namespace floe::dem
     /// Force of the particles on each triangle in the last add_forces() [N].
     const std::vector<Vec3>     &triangle_forces() const { return triangle_forces_; }
 
+    /// The same forces split among the triangles' vertices by the contact points' barycentric
+    /// coordinates [N]: their sum is total_force() and their moment about the origin the moment
+    /// of the contact forces at their points (the structure's consistent load, and the power
+    /// vertex_loads . vertex_velocities of the ice on it).
+    const std::vector<Vec3>     &vertex_loads() const { return vertex_loads_; }
+
     std::size_t n_contacts() const { return n_contacts_total_; } ///< genuine, last add_forces()
     std::size_t n_candidate_pairs() const { return candidate_triangles_.size(); }
 
@@ -141,6 +147,7 @@ namespace floe::dem
     std::vector<Vec3>                     vertices_at_update_;
     std::vector<double>                   triangle_areas_;
     std::vector<Vec3>                     triangle_forces_;
+    std::vector<Vec3>                     vertex_loads_;
     std::vector<std::array<std::uint32_t, 3>> triangle_edges_; ///< edge k joins corners k, k+1
     std::uint32_t                         n_edges_ = 0;
     std::vector<std::uint32_t>            feature_valence_; ///< triangles sharing each feature

@@ -270,6 +270,17 @@ TEST(TriangleMeshWall, RandomPressesOnTheFlatMeshMatchThePlane)
     }
   // Oracle: every sphere touches the plane once.
   EXPECT_EQ(c.mesh.n_contacts(), c.on_mesh.size());
+
+  // The vertex loads carry the same total force, and the moment of the forces at their contact
+  // points (no rolling resistance here, so that is the wall's total moment).
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  for (std::size_t v = 0; v < c.mesh.vertices().size(); ++v)
+    {
+      force += c.mesh.vertex_loads()[v];
+      moment += c.mesh.vertices()[v].cross(c.mesh.vertex_loads()[v]);
+    }
+  EXPECT_LT((force - c.mesh.total_force()).norm(), 1e-12 * c.mesh.total_force().norm());
+  EXPECT_LT((moment - c.mesh.total_moment()).norm(), 1e-12 * c.mesh.total_moment().norm());
 }
 
 TEST(TriangleMeshWall, ConcaveCornerGivesTwoContacts)

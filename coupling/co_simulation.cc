@@ -1,0 +1,128 @@
+#include "coupling/co_simulation.h"
+
+#include "dem/input_error.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace floe::coupling
+{
+  namespace
+  {
+    /// Seconds since @p start.
+    double
+    since(const std::chrono::steady_clock::time_point start)
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  } // namespace
+
+  CoSimulation::CoSimulation(dem::System &system, const std::size_t wall_index,
+                             structure::Structure &structure, const unsigned int steps_per_exchange)
+    : system_(system)
+    , wall_index_(wall_index)
+    , structure_(structure)
+    , steps_per_exchange_(steps_per_exchange)
+  {
+    dem::require_in_range("Coupling/steps_per_exchange", steps_per_exchange, "", 1, dem::Bound::closed,
+                          100000, dem::Bound::closed);
+    const double window = steps_per_exchange * system.time_step();
+    if (std::abs(structure.time_step() - window) > 1e-9 * window)
+      throw dem::InputError("the structure's time step " + std::to_string(structure.time_step()) +
+                            " s is not steps_per_exchange x the DEM's " + std::to_string(system.time_step()) + " s");
+    rest_ = wall().vertices();
+    if (rest_.size() != structure.surface_vertices().size())
+      throw dem::InputError("the DEM's structure wall and the structure's surface differ in their vertices");
+    if (structure.mode() == structure::StructureMode::rigid)
+      return;
+    load_sum_.assign(rest_.size(), dem::Vec3::Zero());
+    average_load_ = load_sum_;
+    structure.surface_motion(displacement_1_, velocity_1_);
+    advance_structure(); // the first window's motion, under no load yet
+  }
+
+  const dem::TriangleMeshWall &
+  CoSimulation::wall() const
+  {
+    return std::get<dem::TriangleMeshWall>(system_.walls().at(wall_index_));
+  }
+
+  dem::TriangleMeshWall &
+  CoSimulation::mutable_wall()
+  {
+    return std::get<dem::TriangleMeshWall>(system_.walls().at(wall_index_));
+  }
+
+  void
+  CoSimulation::advance_structure()
+  {
+    auto start = std::chrono::steady_clock::now();
+    std::swap(displacement_0_, displacement_1_);
+    std::swap(velocity_0_, velocity_1_);
+    structure_.advance(average_load_);
+    times_.structure += since(start);
+    start = std::chrono::steady_clock::now();
+    structure_.surface_motion(displacement_1_, velocity_1_);
+    times_.mapping += since(start);
+  }
+
+  void
+  CoSimulation::step()
+  {
+    if (structure_.mode() == structure::StructureMode::rigid)
+      {
+        const auto start = std::chrono::steady_clock::now();
+        system_.step();
+        times_.dem += since(start);
+        return;
+      }
+    auto start = std::chrono::steady_clock::now();
+    // The surface at the end of this DEM step, interpolated within the window.
+    const double w = static_cast<double>(step_in_window_ + 1) / steps_per_exchange_;
+    positions_.resize(rest_.size());
+    velocities_.resize(rest_.size());
+    for (std::size_t v = 0; v < rest_.size(); ++v)
+      {
+        positions_[v]  = rest_[v] + (1.0 - w) * displacement_0_[v] + w * displacement_1_[v];
+        velocities_[v] = (1.0 - w) * velocity_0_[v] + w * velocity_1_[v];
+      }
+    mutable_wall().set_vertex_motion(positions_, velocities_);
+    times_.mapping += since(start);
+
+    start = std::chrono::steady_clock::now();
+    system_.step();
+    times_.dem += since(start);
+
+    start = std::chrono::steady_clock::now();
+    const std::vector<dem::Vec3> &loads = wall().vertex_loads();
+    double power = 0.0;
+    for (std::size_t v = 0; v < rest_.size(); ++v)
+      {
+        load_sum_[v] += loads[v];
+        power += loads[v].dot(velocities_[v]);
+      }
+    work_dem_side_ += power * system_.time_step();
+    times_.mapping += since(start);
+
+    if (++step_in_window_ < steps_per_exchange_)
+      return;
+    for (std::size_t v = 0; v < rest_.size(); ++v)
+      average_load_[v] = load_sum_[v] / steps_per_exchange_, load_sum_[v].setZero();
+    step_in_window_ = 0;
+    advance_structure();
+  }
+
+  InterfaceEnergy
+  CoSimulation::energy() const
+  {
+    const structure::StructureEnergy e = structure_.energy();
+    InterfaceEnergy i;
+    i.work_by_ice_dem_side       = work_dem_side_;
+    i.work_by_ice_structure_side = e.external_work;
+    i.structure_kinetic          = e.kinetic;
+    i.structure_strain           = e.strain;
+    i.structure_dissipated       = e.external_work - e.kinetic - e.strain;
+    return i;
+  }
+} // namespace floe::coupling

@@ -1,0 +1,141 @@
+// The two-way coupling on the simplest scene that exercises it: an ice sphere thrown at the
+// cone's waterline, with the cone rigid, elastic or modal. Checked: momentum and energy across
+// the interface (the sphere's losses are the structure's gains, measured on both sides), the
+// stiff elastic structure converging to the rigid one, and exchange every n steps converging to
+// exchange every step.
+#include "coupling/co_simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace floe;
+using dem::Vec3;
+
+namespace
+{
+  constexpr double sphere_radius = 0.05, sphere_speed = 1.0, dt = 2e-5, duration = 8e-3;
+
+  struct Impact
+  {
+    Vec3   velocity_after;   ///< the sphere's [m/s]
+    double kinetic_loss;     ///< the sphere's kinetic energy lost [J]
+    Vec3   momentum_loss;    ///< m (v_before - v_after) [N s]
+    Vec3   impulse_on_wall;  ///< sum of the wall's vertex loads x dt [N s]
+    coupling::InterfaceEnergy energy;
+  };
+
+  structure::StructureParameters
+  soft_cone(const structure::StructureMode mode, const double youngs_modulus)
+  {
+    structure::StructureParameters p;
+    p.mode                    = mode;
+    p.cells_around            = 12;
+    p.surface_subdivisions    = 3;
+    p.n_modes                 = 6;
+    p.material.youngs_modulus = youngs_modulus; // a model material: the cone gives way visibly
+    return p;
+  }
+
+  Impact
+  throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange)
+  {
+    const auto cone = structure::Structure::make(p, steps_per_exchange * dt);
+    dem::ParticleStore particles;
+    // At the waterline, 1 mm off the 55-degree wall along its normal.
+    const double slope = p.cone.cone_angle_degrees * M_PI / 180.0;
+    const Vec3 start(-0.5 * p.cone.waterline_diameter - (sphere_radius + 1e-3) / std::sin(slope), 0.0, 0.0);
+    particles.add(start, sphere_radius, 900.0, 0);
+    particles.velocity[0] = Vec3(sphere_speed, 0.0, 0.0);
+    dem::SystemParameters parameters;
+    parameters.gravity   = Vec3::Zero();
+    parameters.time_step = dt;
+    const dem::Material ice{"ice", 1.0e8, 0.3, 900.0};
+    dem::System system(std::move(particles), dem::MaterialTable({ice}, {1.0, 0.0, 0.0}), parameters);
+    dem::TriangleMeshWallParameters wall;
+    wall.vertices.assign(cone->surface_vertices().begin(), cone->surface_vertices().end());
+    wall.triangles   = cone->surface_triangles();
+    wall.interaction = {1.0, 0.0, 0.0}; // elastic, frictionless: the interface's energy is exact
+    system.add_wall(dem::TriangleMeshWall(wall));
+    system.initialize();
+    coupling::CoSimulation loop(system, 0, *cone, steps_per_exchange);
+
+    const double mass = system.particles().mass[0];
+    Vec3 impulse = Vec3::Zero();
+    while (system.time() < duration - 0.5 * dt)
+      {
+        loop.step();
+        impulse += loop.wall().total_force() * dt;
+      }
+    const Vec3 v = system.particles().velocity[0];
+    EXPECT_EQ(loop.wall().n_contacts(), 0u) << "the sphere must have left the cone";
+    return {v, 0.5 * mass * (sphere_speed * sphere_speed - v.squaredNorm()),
+            mass * (Vec3(sphere_speed, 0, 0) - v), impulse, loop.energy()};
+  }
+} // namespace
+
+TEST(CoSimulation, SphereOnAFlexibleConeKeepsMomentumAndEnergyAcrossTheInterface)
+{
+  const Impact impact = throw_sphere(soft_cone(structure::StructureMode::elastic, 1.0e9), 1);
+  const coupling::InterfaceEnergy &e = impact.energy;
+  std::printf("sphere lost %.5g J; work on the structure: DEM side %.5g J, structure side %.5g J; "
+              "structure energy %.5g J\n", impact.kinetic_loss, e.work_by_ice_dem_side,
+              e.work_by_ice_structure_side, e.structure_kinetic + e.structure_strain);
+  // The sphere's momentum went into the wall.
+  EXPECT_LT((impact.momentum_loss - impact.impulse_on_wall).norm(), 1e-9 * impact.momentum_loss.norm());
+  // The flexible cone took a visible share of the sphere's energy ...
+  const double kinetic_before = 0.5 * (4.0 / 3.0 * M_PI * std::pow(sphere_radius, 3) * 900.0);
+  EXPECT_GT(e.work_by_ice_dem_side, 0.01 * kinetic_before);
+  // ... and what the sphere lost is what the structure was given, seen from either side.
+  EXPECT_NEAR(e.work_by_ice_dem_side, impact.kinetic_loss, 0.03 * impact.kinetic_loss);
+  EXPECT_NEAR(e.work_by_ice_structure_side, e.work_by_ice_dem_side, 0.03 * e.work_by_ice_dem_side);
+  // Undamped Newmark: the structure keeps all it was given.
+  EXPECT_NEAR(e.structure_kinetic + e.structure_strain, e.work_by_ice_structure_side,
+              1e-6 * e.work_by_ice_structure_side);
+}
+
+TEST(CoSimulation, StiffElasticConeConvergesToTheRigidOne)
+{
+  const Vec3 rigid = throw_sphere(soft_cone(structure::StructureMode::rigid, 2.0e11), 1).velocity_after;
+  double previous = HUGE_VAL;
+  for (const double youngs_modulus : {1.0e9, 1.0e10, 1.0e11, 1.0e12})
+    {
+      const Vec3 v = throw_sphere(soft_cone(structure::StructureMode::elastic, youngs_modulus), 1).velocity_after;
+      const double difference = (v - rigid).norm() / rigid.norm();
+      std::printf("E = %.0e Pa: rebound differs from the rigid cone's by %.3f %%\n", youngs_modulus, 100 * difference);
+      EXPECT_LT(difference, previous);
+      previous = difference;
+    }
+  EXPECT_LT(previous, 0.005);
+}
+
+TEST(CoSimulation, ExchangeEveryNStepsConvergesToEveryStep)
+{
+  const auto p = soft_cone(structure::StructureMode::elastic, 1.0e9);
+  const Impact every_step = throw_sphere(p, 1);
+  double previous = HUGE_VAL;
+  for (const unsigned int n : {8u, 4u, 2u})
+    {
+      const Impact impact = throw_sphere(p, n);
+      const double difference = (impact.velocity_after - every_step.velocity_after).norm() /
+                                every_step.velocity_after.norm();
+      std::printf("exchange every %u steps: rebound differs by %.4f %%, interface work mismatch %.2f %%\n",
+                  n, 100 * difference, 100 * impact.energy.mismatch() / impact.energy.work_by_ice_dem_side);
+      EXPECT_LT(difference, previous);
+      previous = difference;
+    }
+}
+
+TEST(CoSimulation, ModalConeKeepsTheInterfaceEnergy)
+{
+  // The modal model (six modes) misses the local give of the wall under the sphere, so its
+  // rebound is not the elastic one; what it must keep is the energy account.
+  const Impact impact = throw_sphere(soft_cone(structure::StructureMode::modal, 1.0e9), 1);
+  const coupling::InterfaceEnergy &e = impact.energy;
+  EXPECT_GT(e.work_by_ice_dem_side, 0.0);
+  EXPECT_NEAR(e.work_by_ice_dem_side, impact.kinetic_loss, 0.03 * impact.kinetic_loss);
+  EXPECT_NEAR(e.work_by_ice_structure_side, e.work_by_ice_dem_side, 0.03 * e.work_by_ice_dem_side);
+  EXPECT_NEAR(e.structure_kinetic + e.structure_strain, e.work_by_ice_structure_side,
+              1e-9 * e.work_by_ice_structure_side);
+}

@@ -1,0 +1,176 @@
+// Structural dynamics: the first bending frequencies of a clamped tube against the closed form,
+// converging as the mesh is refined; exact energy conservation of undamped average-acceleration
+// Newmark (and HHT-alpha dissipating); the Rayleigh damping ratio recovered from a free decay;
+// the modal model matching the full model under a low-frequency load.
+#include "structure/elastic_model.h"
+#include "structure/modal.h"
+#include "structure/newmark.h"
+#include "structure/structure_model.h"
+#include "tube.h"
+
+#include <deal.II/fe/mapping_q.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace floe::structure;
+using namespace dealii;
+
+namespace
+{
+  /// A clamped tube's mesh, mapping and FE model.
+  struct ClampedTube
+  {
+    ClampedTube(const test_shapes::Tube &tube, unsigned int around, unsigned int along) : mapping(2)
+    {
+      make_shell_mesh(tube.shell(around, along), triangulation);
+      Supports supports;
+      supports.clamped = boundary::foundation;
+      model = std::make_unique<ElasticModel>(triangulation, mapping, 2, tube.material, supports);
+    }
+    Triangulation<3>              triangulation;
+    MappingQ<3>                   mapping;
+    std::unique_ptr<ElasticModel> model;
+  };
+
+  double
+  total_energy(const NewmarkIntegrator &integrator)
+  {
+    return integrator.kinetic_energy() + integrator.strain_energy();
+  }
+} // namespace
+
+TEST(Modes, ClampedTubeBendingFrequencyConvergesToTheClosedForm)
+{
+  const test_shapes::Tube tube;
+  const double closed_form = tube.first_frequency();
+  std::vector<double> f1;
+  for (const unsigned int along : {4u, 8u, 16u})
+    {
+      ClampedTube clamped(tube, 16, along);
+      const Modes modes = compute_modes(*clamped.model, 2);
+      const std::vector<double> f = modes.frequencies_hz();
+      EXPECT_NEAR(f[0], f[1], 1e-4 * f[0]); // bending in x and in y
+      f1.push_back(f[0]);
+      std::printf("cells along %2u: f1 = %.4f Hz (Euler-Bernoulli %.4f Hz, %+.2f %%)\n", along, f[0],
+                  closed_form, 100.0 * (f[0] / closed_form - 1.0));
+    }
+  EXPECT_LT(std::abs(f1[2] - f1[1]), 0.5 * std::abs(f1[1] - f1[0]));
+  // Shear and rotary inertia lower a tube of length / radius 20 by about 1 % below Euler–Bernoulli.
+  EXPECT_NEAR(f1[2], closed_form, 0.02 * closed_form);
+  EXPECT_LT(f1[2], closed_form);
+}
+
+TEST(Newmark, UndampedAverageAccelerationKeepsTheEnergy)
+{
+  const test_shapes::Tube tube;
+  ClampedTube clamped(tube, 12, 8);
+  const Modes modes = compute_modes(*clamped.model, 2);
+  const double period = 2.0 * M_PI / modes.omega[0];
+  // Start from a mix of the first modes and a bit of every other one (a random-ish field).
+  FeVector u = clamped.model->make_vector(), v = clamped.model->make_vector();
+  u.add(1e-3, modes.shapes[0]);
+  v.add(0.5, modes.shapes[1]);
+  for (unsigned int i = 0; i < u.size(); ++i)
+    u(i) += 1e-7 * std::sin(0.37 * i);
+  clamped.model->constraints().set_zero(u);
+
+  NewmarkIntegrator newmark(*clamped.model, period / 40, 0.0, 0.0, 0.0);
+  newmark.set_state(u, v, clamped.model->make_vector());
+  const double energy = total_energy(newmark);
+  const FeVector zero = clamped.model->make_vector();
+  double worst = 0.0;
+  for (int step = 0; step < 200; ++step)
+    {
+      newmark.advance(zero);
+      worst = std::max(worst, std::abs(total_energy(newmark) / energy - 1.0));
+    }
+  EXPECT_LT(worst, 1e-9);
+
+  NewmarkIntegrator hht(*clamped.model, period / 40, 0.1, 0.0, 0.0);
+  hht.set_state(u, v, zero);
+  for (int step = 0; step < 200; ++step)
+    hht.advance(zero);
+  EXPECT_LT(total_energy(hht), 0.999 * energy); // the high frequencies are damped out
+}
+
+TEST(Newmark, FreeDecayRecoversTheRayleighDampingRatio)
+{
+  const test_shapes::Tube tube;
+  ClampedTube clamped(tube, 12, 8);
+  const Modes modes = compute_modes(*clamped.model, 1);
+  const double f1 = modes.frequencies_hz()[0], zeta = 0.05;
+  const RayleighDamping damping{zeta, zeta, f1, 3.0 * f1};
+  const auto [a, b] = damping.coefficients(f1, 3.0 * f1);
+
+  NewmarkIntegrator newmark(*clamped.model, 1.0 / (f1 * 200.0), 0.0, a, b);
+  FeVector u = clamped.model->make_vector(), m_phi = clamped.model->make_vector();
+  u.add(1e-3, modes.shapes[0]);
+  newmark.set_state(u, clamped.model->make_vector(), clamped.model->make_vector());
+  clamped.model->mass_matrix().vmult(m_phi, modes.shapes[0]);
+
+  // Peaks of the modal coordinate q = phi^T M u over five periods.
+  std::vector<double> peaks;
+  double previous = 1e-3, current = 1e-3;
+  const FeVector zero = clamped.model->make_vector();
+  for (int step = 0; step < 1000; ++step)
+    {
+      newmark.advance(zero);
+      const double next = m_phi * newmark.displacement();
+      if (current > previous && current > next)
+        peaks.push_back(current);
+      previous = current, current = next;
+    }
+  ASSERT_GE(peaks.size(), 3u);
+  const double decrement = std::log(peaks.front() / peaks.back()) / (peaks.size() - 1);
+  const double measured  = decrement / std::sqrt(4.0 * M_PI * M_PI + decrement * decrement);
+  std::printf("damping ratio: input %.4f, from the free decay %.4f\n", zeta, measured);
+  EXPECT_NEAR(measured, zeta, 0.03 * zeta);
+}
+
+TEST(ModalModel, MatchesTheFullModelUnderALowFrequencyLoad)
+{
+  StructureParameters p; // the study's cone in steel, clamped at the foundation
+  p.n_modes = 12;
+  p.mode    = StructureMode::elastic;
+  const double dt = 2e-5;
+  auto full = Structure::make(p, dt);
+  p.mode = StructureMode::modal;
+  auto modal = Structure::make(p, dt);
+  const double f1 = full->natural_frequencies()[0];
+  ASSERT_NEAR(modal->natural_frequencies()[0], f1, 1e-9 * f1);
+
+  // A load on the ice side of the waterline ring, rising smoothly at a tenth of f1.
+  const auto &x = full->surface_vertices();
+  std::vector<std::size_t> loaded;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (std::abs(x[k].z()) < 1e-9 && x[k].x() < 0.0)
+      loaded.push_back(k);
+  const double period = 10.0 / f1;
+  const int n_steps = static_cast<int>(period / dt);
+  std::vector<Eigen::Vector3d> loads(x.size(), Eigen::Vector3d::Zero()), d_full, d_modal, v;
+  double worst = 0.0, largest = 0.0;
+  for (int step = 1; step <= n_steps; ++step)
+    {
+      const double force = 500.0 * 0.5 * (1.0 - std::cos(2.0 * M_PI * step * dt / period));
+      for (const std::size_t k : loaded)
+        loads[k] = Eigen::Vector3d(force / loaded.size(), 0.0, 0.0);
+      full->advance(loads);
+      modal->advance(loads);
+      full->surface_motion(d_full, v);
+      modal->surface_motion(d_modal, v);
+      const double a = d_full[loaded.front()].x(), b = d_modal[loaded.front()].x();
+      worst = std::max(worst, std::abs(a - b)), largest = std::max(largest, std::abs(a));
+    }
+  std::printf("waterline displacement: largest %.4g m; modal model (%u modes) differs by at most "
+              "%.2f %% of it\n", largest, p.n_modes, 100.0 * worst / largest);
+  EXPECT_LT(worst, 0.05 * largest);
+  // Undamped: the loads' work is the structure's energy, in both models.
+  for (const auto *s : {full.get(), modal.get()})
+    {
+      const StructureEnergy e = s->energy();
+      EXPECT_NEAR(e.kinetic + e.strain, e.external_work, 1e-6 * e.external_work);
+    }
+}
