@@ -21,6 +21,9 @@ if(CCACHE_PROGRAM)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Nothing reads errno after a math function: without it, sqrt is one instruction and loops that
+# take square roots vectorise (the values are the same).
+add_compile_options(-fno-math-errno)
 if(FLOE_NATIVE)
   add_compile_options(-march=native)
 endif()
