@@ -333,6 +333,8 @@ namespace floe::dem
       }
   }
 
+  // The slab's pair contacts, then its bonds (those whose first slot lies in it) in one call,
+  // so that the bond kernel works on long runs of bonds.
   void
   System::add_slab_forces(const SlotRange &slab, std::vector<BrokenBond> &newly_broken)
   {
@@ -358,16 +360,10 @@ namespace floe::dem
             add_particle_contact(p, i, j, separation, std::sqrt(squared),
                                  materials_.pair(mi, p.material[j]), dt_, list.history[k]);
           }
-        if (!bond_model_)
-          continue;
-        for (std::uint32_t b = bond_begin[i]; b < bond_begin[i + 1]; ++b)
-          {
-            BrokenBond broken;
-            if (bond_model_->apply(bonds_, b, p, materials_.pair(mi, p.material[bonds_.second[b]]),
-                                   dt_, time_, broken))
-              newly_broken.push_back(broken);
-          }
       }
+    if (bond_model_)
+      bond_model_->apply(bonds_, bond_begin[slab.begin], bond_begin[slab.end], p, materials_, dt_,
+                         time_, newly_broken);
   }
 
   Energy

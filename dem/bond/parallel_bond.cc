@@ -1,13 +1,136 @@
 #include "dem/bond/parallel_bond.h"
 
+#include "dem/contact/particle_contact.h"
 #include "dem/input_error.h"
 #include "dem/permute.h"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 namespace floe::dem
 {
+  namespace
+  {
+    /// Bonds per block of ParallelBondModel::apply().
+    constexpr std::size_t block_size = 64;
+
+    /// The geometry of one block of bonds, bond k of the block at index k: the square roots and
+    /// divisions of a whole block in one loop that the compiler vectorises, ahead of the bond law,
+    /// which then does not wait on them bond after bond.
+    struct BondGeometry
+    {
+      std::array<Vec3, block_size>   separation;       ///< x_j - x_i [m]
+      std::array<double, block_size> distance;         ///< |x_j - x_i| [m]
+      std::array<double, block_size> inverse_distance; ///< [1/m]
+
+      void
+      compute(const BondStore &bonds, const std::size_t begin, const std::size_t n,
+              const ParticleStore &p)
+      {
+        // The squared norms as Vec3::norm() sums them, so that the distances are its bits.
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            separation[k] = p.position[bonds.second[begin + k]] - p.position[bonds.first[begin + k]];
+            distance[k]   = separation[k].squaredNorm();
+          }
+#pragma omp simd
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            distance[k]         = std::sqrt(distance[k]);
+            inverse_distance[k] = 1.0 / distance[k];
+          }
+      }
+    };
+  } // namespace
+
+  inline bool
+  ParallelBondModel::apply_one(BondStore &bonds, const std::size_t b, ParticleStore &p,
+                               const MaterialTable &materials, const double dt, const double time,
+                               const Vec3 &separation, const double distance,
+                               const double inverse_distance, BrokenBond &broken) const
+  {
+    const std::uint32_t i = bonds.first[b];
+    const std::uint32_t j = bonds.second[b];
+    if (distance < p.radius[i] + p.radius[j])
+      add_particle_contact(p, i, j, separation, distance, materials.pair(p.material[i], p.material[j]),
+                           dt, bonds.contact_history[b]);
+    else
+      bonds.contact_history[b].setZero();
+    if (bonds.state[b] != BondState::intact)
+      return false;
+
+    const Vec3   normal = separation * inverse_distance;
+    const double gap    = distance - p.radius[i] - p.radius[j];
+    // The bond's centre, the same point seen from either particle (swap-symmetric).
+    const Vec3 arm_i = (p.radius[i] + 0.5 * gap) * normal;
+    const Vec3 arm_j = arm_i - separation;
+    const Vec3 motion_of_j = (p.velocity[j] + p.angular_velocity[j].cross(arm_j) -
+                              p.velocity[i] - p.angular_velocity[i].cross(arm_i)) * dt;
+    const Vec3 rotation_of_j = (p.angular_velocity[j] - p.angular_velocity[i]) * dt;
+
+    // kb_n A and kb_s A are stored; kb_n I = kb_n A Rb^2 / 4 and kb_s J = kb_s A Rb^2 / 2
+    // (A = pi Rb^2, I = pi Rb^4 / 4, J = pi Rb^4 / 2; physics.md section 3).
+    const double rb_squared = bonds.radius[b] * bonds.radius[b];
+    const double axial      = bonds.axial_stiffness[b];
+    const double shear_k    = bonds.shear_stiffness[b];
+
+    const double normal_force = axial * (distance - bonds.length[b]); // tension > 0
+    Vec3 &shear   = bonds.shear_force_on_second[b];
+    Vec3 &bending = bonds.bending_moment_on_second[b];
+    double &twist = bonds.twisting_moment[b];
+    const double twist_angle = rotation_of_j.dot(normal);
+    shear   = rotate_into_plane(shear, normal) - shear_k * tangential_part(motion_of_j, normal);
+    bending = rotate_into_plane(bending, normal) -
+              (0.25 * axial * rb_squared) * (rotation_of_j - twist_angle * normal);
+    twist -= (0.5 * shear_k * rb_squared) * twist_angle;
+
+    const Vec3 force_on_j  = shear - normal_force * normal;
+    const Vec3 moment_on_j = twist * normal + bending;
+    p.force[j] += force_on_j;
+    p.force[i] -= force_on_j;
+    p.torque[j] += arm_j.cross(shear) + moment_on_j;
+    p.torque[i] -= arm_i.cross(shear) + moment_on_j;
+
+    // Failure (physics.md 3): sigma = F_n/A + |M_b| Rb/I >= sigma_max, tau = |F_s|/A + |M_t| Rb/J
+    // >= tau_max; multiplied by A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
+    const double area       = pi * rb_squared;
+    const double inverse_rb = 1.0 / bonds.radius[b];
+    const double tensile    = normal_force + 4.0 * inverse_rb * bending.norm();
+    const double shearing   = shear.norm() + 2.0 * inverse_rb * std::abs(twist);
+    const double tensile_capacity = parameters_.tensile_strength * area;
+    const double shear_capacity   = parameters_.shear_strength * area;
+    if (tensile < tensile_capacity && shearing < shear_capacity)
+      return false;
+    // The mode whose ratio (>= 1 breaks) is larger.
+    bonds.state[b] = tensile * shear_capacity >= shearing * tensile_capacity ? BondState::broken_tension
+                                                                             : BondState::broken_shear;
+    broken = {p.id[i], p.id[j], time, p.position[i] + arm_i, bonds.state[b]};
+    ++p.n_broken_bonds[i];
+    ++p.n_broken_bonds[j];
+    return true;
+  }
+
+  void
+  ParallelBondModel::apply(BondStore &bonds, const std::size_t begin, const std::size_t end,
+                           ParticleStore &p, const MaterialTable &materials, const double dt,
+                           const double time, std::vector<BrokenBond> &broken) const
+  {
+    BondGeometry geometry;
+    for (std::size_t block_begin = begin; block_begin < end; block_begin += block_size)
+      {
+        const std::size_t n = std::min(block_size, end - block_begin);
+        geometry.compute(bonds, block_begin, n, p);
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            BrokenBond newly_broken;
+            if (apply_one(bonds, block_begin + k, p, materials, dt, time, geometry.separation[k],
+                          geometry.distance[k], geometry.inverse_distance[k], newly_broken))
+              broken.push_back(newly_broken);
+          }
+      }
+  }
+
   void
   ParallelBondParameters::check() const
   {

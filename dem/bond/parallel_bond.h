@@ -8,7 +8,6 @@
 // that bonded pairs stay out of the contact search. A broken bond keeps only that contact until
 // the next neighbour-list rebuild, when the pair passes to the contact search with its history.
 #include "dem/contact/pair_history.h"
-#include "dem/contact/particle_contact.h"
 #include "dem/material.h"
 #include "dem/particles.h"
 #include "dem/vector.h"
@@ -87,8 +86,8 @@ namespace floe::dem
     void keep_only(const std::vector<std::uint32_t> &kept);
   };
 
-  /// The bond law of physics.md section 3 applied to one bond per call; the parameters are
-  /// checked once and the stiffnesses per area derived once, at set-up.
+  /// The bond law of physics.md section 3 applied to a range of bonds per call; the parameters
+  /// are checked once and the stiffnesses per area derived once, at set-up.
   class ParallelBondModel
   {
   public:
@@ -100,81 +99,21 @@ namespace floe::dem
     /// + |M_b|^2/(2 k_n I) [J].
     double strain_energy(const BondStore &bonds, std::size_t b, const ParticleStore &particles) const;
 
-    /// Forces and moments of intact bond @p b, added to both particles; the Hertz contact of the
-    /// pair where they overlap (coefficients @p contact). Returns true when the bond broke in this
-    /// step, in which case @p broken describes it.
-    inline bool apply(BondStore &bonds, std::size_t b, ParticleStore &particles,
-                      const HertzMindlinCoefficients &contact, double dt, double time,
-                      BrokenBond &broken) const;
+    /// Forces and moments of the intact bonds among [@p begin, @p end), added to both particles
+    /// of each; the Hertz contact of every pair of the range where the two overlap (coefficients
+    /// from @p materials). The bonds that break in this step are marked and appended to @p broken.
+    void apply(BondStore &bonds, std::size_t begin, std::size_t end, ParticleStore &particles,
+               const MaterialTable &materials, double dt, double time,
+               std::vector<BrokenBond> &broken) const;
 
   private:
+    /// Bond @p b of apply(), given its pair's separation x_j - x_i, distance and 1 / distance.
+    /// Returns true when the bond broke in this step, in which case @p broken describes it.
+    inline bool apply_one(BondStore &bonds, std::size_t b, ParticleStore &particles,
+                          const MaterialTable &materials, double dt, double time,
+                          const Vec3 &separation, double distance, double inverse_distance,
+                          BrokenBond &broken) const;
+
     ParallelBondParameters parameters_;
   };
-
-  inline bool
-  ParallelBondModel::apply(BondStore &bonds, const std::size_t b, ParticleStore &p,
-                           const HertzMindlinCoefficients &contact, const double dt,
-                           const double time, BrokenBond &broken) const
-  {
-    const std::uint32_t i = bonds.first[b];
-    const std::uint32_t j = bonds.second[b];
-    const Vec3   separation = p.position[j] - p.position[i];
-    const double distance   = separation.norm();
-    if (distance < p.radius[i] + p.radius[j])
-      add_particle_contact(p, i, j, separation, distance, contact, dt, bonds.contact_history[b]);
-    else
-      bonds.contact_history[b].setZero();
-    if (bonds.state[b] != BondState::intact)
-      return false;
-
-    const Vec3   normal = separation * (1.0 / distance);
-    const double gap    = distance - p.radius[i] - p.radius[j];
-    // The bond's centre, the same point seen from either particle (swap-symmetric).
-    const Vec3 arm_i = (p.radius[i] + 0.5 * gap) * normal;
-    const Vec3 arm_j = arm_i - separation;
-    const Vec3 motion_of_j = (p.velocity[j] + p.angular_velocity[j].cross(arm_j) -
-                              p.velocity[i] - p.angular_velocity[i].cross(arm_i)) * dt;
-    const Vec3 rotation_of_j = (p.angular_velocity[j] - p.angular_velocity[i]) * dt;
-
-    // kb_n A and kb_s A are stored; kb_n I = kb_n A Rb^2 / 4 and kb_s J = kb_s A Rb^2 / 2
-    // (A = pi Rb^2, I = pi Rb^4 / 4, J = pi Rb^4 / 2; physics.md section 3).
-    const double rb_squared = bonds.radius[b] * bonds.radius[b];
-    const double axial      = bonds.axial_stiffness[b];
-    const double shear_k    = bonds.shear_stiffness[b];
-
-    const double normal_force = axial * (distance - bonds.length[b]); // tension > 0
-    Vec3 &shear   = bonds.shear_force_on_second[b];
-    Vec3 &bending = bonds.bending_moment_on_second[b];
-    double &twist = bonds.twisting_moment[b];
-    const double twist_angle = rotation_of_j.dot(normal);
-    shear   = rotate_into_plane(shear, normal) - shear_k * tangential_part(motion_of_j, normal);
-    bending = rotate_into_plane(bending, normal) -
-              (0.25 * axial * rb_squared) * (rotation_of_j - twist_angle * normal);
-    twist -= (0.5 * shear_k * rb_squared) * twist_angle;
-
-    const Vec3 force_on_j  = shear - normal_force * normal;
-    const Vec3 moment_on_j = twist * normal + bending;
-    p.force[j] += force_on_j;
-    p.force[i] -= force_on_j;
-    p.torque[j] += arm_j.cross(shear) + moment_on_j;
-    p.torque[i] -= arm_i.cross(shear) + moment_on_j;
-
-    // Failure (physics.md 3): sigma = F_n/A + |M_b| Rb/I >= sigma_max, tau = |F_s|/A + |M_t| Rb/J
-    // >= tau_max; multiplied by A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
-    const double area       = pi * rb_squared;
-    const double inverse_rb = 1.0 / bonds.radius[b];
-    const double tensile    = normal_force + 4.0 * inverse_rb * bending.norm();
-    const double shearing   = shear.norm() + 2.0 * inverse_rb * std::abs(twist);
-    const double tensile_capacity = parameters_.tensile_strength * area;
-    const double shear_capacity   = parameters_.shear_strength * area;
-    if (tensile < tensile_capacity && shearing < shear_capacity)
-      return false;
-    // The mode whose ratio (>= 1 breaks) is larger.
-    bonds.state[b] = tensile * shear_capacity >= shearing * tensile_capacity ? BondState::broken_tension
-                                                                             : BondState::broken_shear;
-    broken = {p.id[i], p.id[j], time, p.position[i] + arm_i, bonds.state[b]};
-    ++p.n_broken_bonds[i];
-    ++p.n_broken_bonds[j];
-    return true;
-  }
 } // namespace floe::dem

@@ -31,8 +31,7 @@ namespace
     ParticleStore           particles;
     BondStore               bonds;
     ParallelBondModel       model{bond_parameters()};
-    HertzMindlinCoefficients contact = HertzMindlinCoefficients::mix(
-      Material{"ice", 1.0e8, 0.3, density}, Material{"ice", 1.0e8, 0.3, density}, {0.1, 0.3, 0.0});
+    MaterialTable           materials{{Material{"ice", 1.0e8, 0.3, density}}, {0.1, 0.3, 0.0}};
 
     BondPair()
     {
@@ -54,8 +53,9 @@ namespace
           particles.force[i].setZero();
           particles.torque[i].setZero();
         }
-      BrokenBond broken;
-      return model.apply(bonds, 0, particles, contact, dt, 0.0, broken);
+      std::vector<BrokenBond> broken;
+      model.apply(bonds, 0, 1, particles, materials, dt, 0.0, broken);
+      return !broken.empty();
     }
   };
 
