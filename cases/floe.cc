@@ -1,18 +1,24 @@
-// floe: runs a scene of level ice drifting against a rigid structure and writes what users read.
+// floe: runs a scene of level ice drifting against the cone (rigid, elastic or modal) and writes
+// what users read.
 //
 //   floe run   SCENE.prm [--set section/key=value ...] [-o DIR]
 //   floe check SCENE.prm [--set section/key=value ...]
 //
 // `check` builds the scene and prints what the run will be, without running it. `run` writes
 // into DIR (default out/<scene name>): scene.prm (the parameters used, every value), forces.csv
-// (the force and moment on the structure against time), particles.pvd and structure.pvd (VTK
-// series for ParaView) and summary.json. An input error stops before anything is written; an
+// (the force and moment on the structure against time), particles.pvd and surface.pvd (VTK
+// series for ParaView: the ice with its bonds, the loaded surface with force per triangle),
+// and summary.json; where the structure is elastic or modal also response.csv (motion at the
+// waterline and the top, energies) and structure.pvd (the deformed FE model with its stress). An input error stops before anything is written; an
 // unstable run stops with a message and keeps what it had written.
 #include "cases/scene.h"
 #include "dem/input_error.h"
 #include "dem/output/time_series_writer.h"
 #include "dem/output/vtk_writer.h"
 #include "dem/wall/triangle_mesh_wall.h"
+
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/mpi.h>
 
 #include <omp.h>
 
@@ -74,30 +80,66 @@ namespace
     double std() const { return n ? std::sqrt(std::max(0.0, sum_squares / n - mean() * mean())) : 0.0; }
   };
 
+  /// The measured speed of the bonded sheet on one core (README), for the expected run time.
+  constexpr double measured_particle_steps_per_second = 3.0e6;
+
   void
-  print_plan(const cases::Scene &scene, const dem::System &system)
+  print_plan(const cases::Scene &scene, const cases::Simulation &simulation)
   {
+    const dem::System &system = *simulation.system;
     const dem::TimeStepLimits &l = system.time_step_limits();
-    const auto &wall = std::get<dem::TriangleMeshWall>(system.walls().front());
     const double steps = std::ceil(scene.run.end_time / system.time_step());
     std::printf("particles %zu, bonds %zu, structure triangles %zu\n", system.particles().size(),
-                system.bonds().size(), wall.triangles().size());
+                system.bonds().size(), simulation.wall().triangles().size());
     std::printf("time step %.4g s (limits: Rayleigh %.4g s, Hertz %.4g s, bond 2/omega %.4g s; "
                 "bound %.4g s from the %s limit)\n",
                 system.time_step(), l.rayleigh, l.hertz, l.bond, l.bound, l.binding.c_str());
-    std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB\n", steps,
-                scene.run.end_time, steps * system.particles().size(), system.memory_bytes() / 1e6);
+    if (const structure::Structure *s = simulation.structure.get())
+      {
+        std::printf("structure: %s, %zu FE cells", structure::to_string(s->mode()).c_str(), s->n_fe_cells());
+        if (s->mode() != structure::StructureMode::rigid)
+          {
+            std::printf(", %zu degrees of freedom, exchange every %u DEM steps\nnatural frequencies [Hz]:",
+                        s->cost().dofs, simulation.loop->steps_per_exchange());
+            for (const double f : s->natural_frequencies())
+              std::printf(" %.4g", f);
+          }
+        std::printf("\n");
+      }
+    std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB; about %.0f s "
+                "at %.3g particle-steps/s per core\n", steps, scene.run.end_time,
+                steps * system.particles().size(), system.memory_bytes() / 1e6,
+                steps * system.particles().size() / measured_particle_steps_per_second,
+                measured_particle_steps_per_second);
   }
 
-  void
-  write_summary(const std::filesystem::path &folder, const dem::System &system,
-                const Statistics (&force)[3], const double wall_seconds, const std::string &scene_file)
+  /// The surface vertex nearest to @p point.
+  std::size_t
+  nearest_vertex(const std::vector<Vec3> &vertices, const Vec3 &point)
   {
+    std::size_t best = 0;
+    for (std::size_t v = 1; v < vertices.size(); ++v)
+      if ((vertices[v] - point).squaredNorm() < (vertices[best] - point).squaredNorm())
+        best = v;
+    return best;
+  }
+
+  /// Wall-clock split of a run [s].
+  struct Timings
+  {
+    double dem = 0.0, mapping = 0.0, structure = 0.0, output = 0.0, total = 0.0;
+  };
+
+  void
+  write_summary(const std::filesystem::path &folder, const cases::Simulation &simulation,
+                const Statistics (&force)[3], const Timings &time, const std::string &scene_file)
+  {
+    const dem::System &system = *simulation.system;
     std::ofstream json(folder / "summary.json");
     const double ps = static_cast<double>(system.particles().size()) * system.n_steps();
     json.precision(10);
     json << "{\n  \"scene\": \"" << scene_file << "\",\n  \"parameters_file\": \"scene.prm\",\n"
-         << "  \"version\": \"floe 0.1.0\",\n"
+         << "  \"version\": \"floe 0.2.0, deal.II " << DEAL_II_PACKAGE_VERSION << "\",\n"
          << "  \"sign_convention\": \"force on the structure, global frame: +x the drift "
             "direction, +z up (a downward-breaking cone is pushed up: Fz > 0)\",\n"
          << "  \"particles\": " << system.particles().size() << ",\n"
@@ -105,16 +147,74 @@ namespace
          << "  \"bonds_broken\": " << system.broken_bonds().size() << ",\n"
          << "  \"steps\": " << system.n_steps() << ",\n  \"dt\": " << system.time_step() << ",\n"
          << "  \"simulated_time\": " << system.time() << ",\n"
-         << "  \"wall_seconds\": " << wall_seconds << ",\n"
-         << "  \"particle_steps_per_second\": " << ps / wall_seconds << ",\n"
+         << "  \"wall_seconds\": " << time.total << ",\n"
+         << "  \"particle_steps_per_second\": " << ps / time.total << ",\n"
          << "  \"lost_particles\": " << system.n_lost_particles() << ",\n  \"forces\": {";
     const char *names[] = {"Fx", "Fy", "Fz"};
     for (int k = 0; k < 3; ++k)
       json << (k ? ",\n" : "\n") << "    \"" << names[k] << "\": {\"max\": " << force[k].max
            << ", \"min\": " << force[k].min << ", \"mean\": " << force[k].mean()
            << ", \"std\": " << force[k].std() << "}";
-    json << "\n  }\n}\n";
+    const dem::Energy ice = system.energy();
+    json << "\n  },\n  \"energy\": {\n    \"ice_kinetic_J\": " << ice.translational + ice.rotational
+         << ",\n    \"ice_bond_strain_J\": " << ice.bond << ",\n    \"ice_contact_J\": " << ice.contact;
+    if (simulation.loop && simulation.structure->mode() != structure::StructureMode::rigid)
+      {
+        const coupling::InterfaceEnergy e = simulation.loop->energy();
+        json << ",\n    \"work_by_ice_on_structure_dem_side_J\": " << e.work_by_ice_dem_side
+             << ",\n    \"work_by_ice_on_structure_structure_side_J\": " << e.work_by_ice_structure_side
+             << ",\n    \"interface_work_mismatch_J\": " << e.mismatch()
+             << ",\n    \"structure_kinetic_J\": " << e.structure_kinetic
+             << ",\n    \"structure_strain_J\": " << e.structure_strain
+             << ",\n    \"structure_dissipated_J\": " << e.structure_dissipated
+             << ",\n    \"balance\": \"work on the structure = its kinetic + strain energy + what "
+                "damping dissipated; the mismatch is the interface's lag of one exchange\"";
+      }
+    json << "\n  },\n  \"structure\": {";
+    if (const structure::Structure *s = simulation.structure.get())
+      {
+        const structure::StructureCost cost = s->cost();
+        json << "\"mode\": \"" << structure::to_string(s->mode()) << "\", \"fe_cells\": " << s->n_fe_cells()
+             << ", \"dofs\": " << cost.dofs << ", \"steps_per_exchange\": " << simulation.loop->steps_per_exchange()
+             << ", \"assembly_s\": " << cost.assembly << ", \"factorization_s\": " << cost.factorization
+             << ", \"modes_s\": " << cost.modes << ", \"natural_frequencies_hz\": [";
+        const std::vector<double> f = s->natural_frequencies();
+        for (std::size_t k = 0; k < f.size(); ++k)
+          json << (k ? ", " : "") << f[k];
+        json << "]";
+      }
+    else
+      json << "\"mode\": \"rigid\", \"surface\": \"stl\"";
+    json << "},\n  \"time_split_s\": {\"dem\": " << time.dem << ", \"mapping\": " << time.mapping
+         << ", \"structure\": " << time.structure << ", \"output\": " << time.output << "}\n}\n";
   }
+
+  /// The elastic structure's frames (deal.II .vtu files and their .pvd collection).
+  class StructureFrames
+  {
+  public:
+    explicit StructureFrames(const std::filesystem::path &folder) : folder_(folder)
+    {
+      std::filesystem::create_directories(folder_ / "structure");
+    }
+    void write(const structure::Structure &s, const double time)
+    {
+      const std::string name = "structure/structure_" + std::to_string(frames_.size()) + ".vtu";
+      if (!s.write_vtu((folder_ / name).string()))
+        return;
+      frames_.emplace_back(time, name);
+      const std::filesystem::path pvd = folder_ / "structure.pvd", partial = folder_ / "structure.pvd.part";
+      {
+        std::ofstream out(partial);
+        dealii::DataOutBase::write_pvd_record(out, frames_);
+      }
+      std::filesystem::rename(partial, pvd);
+    }
+
+  private:
+    std::filesystem::path                        folder_;
+    std::vector<std::pair<double, std::string>> frames_;
+  };
 
   int
   run(const CommandLine &c)
@@ -123,8 +223,9 @@ namespace
     const cases::Scene scene = cases::Scene::read(c.scene_file, c.overrides, prm);
     if (scene.run.threads > 0)
       omp_set_num_threads(scene.run.threads);
-    dem::System system = scene.build();
-    print_plan(scene, system);
+    cases::Simulation simulation = scene.build();
+    dem::System &system = *simulation.system;
+    print_plan(scene, simulation);
     if (c.command == "check")
       return 0;
 
@@ -135,43 +236,82 @@ namespace
     dem::TimeSeriesWriter forces((folder / "forces.csv").string(),
                                  {"t_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm",
                                   "broken_bonds", "particles"});
-    dem::VtkSeriesWriter particle_frames(folder, "particles"), structure_frames(folder, "structure");
+    dem::VtkSeriesWriter particle_frames(folder, "particles"), surface_frames(folder, "surface");
+    const structure::Structure *flexible =
+      simulation.structure && simulation.structure->mode() != structure::StructureMode::rigid
+        ? simulation.structure.get() : nullptr;
+    std::unique_ptr<dem::TimeSeriesWriter> response;
+    std::unique_ptr<StructureFrames> structure_frames;
+    std::size_t at_waterline = 0, at_top = 0;
+    if (flexible)
+      {
+        response = std::make_unique<dem::TimeSeriesWriter>(
+          (folder / "response.csv").string(),
+          std::vector<std::string>{"t_s", "waterline_ux_m", "waterline_uy_m", "waterline_uz_m",
+                                   "waterline_vx_m_s", "waterline_vy_m_s", "waterline_vz_m_s",
+                                   "top_ux_m", "top_uy_m", "top_uz_m", "kinetic_J", "strain_J",
+                                   "work_by_ice_J"});
+        structure_frames = std::make_unique<StructureFrames>(folder);
+        // The probes: the ice side of the waterline and of the top ring.
+        const structure::ConeGeometry &cone = scene.structure.model.cone;
+        const Vec3 axis(cone.centre.x(), cone.centre.y(), 0.0);
+        at_waterline = nearest_vertex(flexible->surface_vertices(), axis - Vec3(cone.radius_at(0.0), 0.0, 0.0));
+        const double top = cone.height_above_waterline;
+        at_top = nearest_vertex(flexible->surface_vertices(), axis + Vec3(-cone.radius_at(top), 0.0, top));
+      }
     Statistics force[3];
+    Timings time;
+    std::vector<Vec3> displacement, velocity;
 
-    const auto &wall = std::get<dem::TriangleMeshWall>(system.walls().front());
     const auto write_frame = [&] {
+      const dem::TriangleMeshWall &wall = simulation.wall();
       particle_frames.write_particles(system.time(), system.particles(), system.bonds());
-      structure_frames.write_mesh(system.time(), wall.vertices(), wall.triangles(), wall.triangle_forces());
+      surface_frames.write_mesh(system.time(), wall.vertices(), wall.triangles(), wall.triangle_forces());
+      if (structure_frames)
+        structure_frames->write(*flexible, system.time());
     };
     const auto write_forces = [&] {
+      const dem::TriangleMeshWall &wall = simulation.wall();
       const Vec3 f = wall.total_force(), m = wall.total_moment();
       forces.write_row({system.time(), f.x(), f.y(), f.z(), m.x(), m.y(), m.z(),
                         static_cast<double>(system.broken_bonds().size()),
                         static_cast<double>(system.particles().size())});
       for (int k = 0; k < 3; ++k)
         force[k].add(f[k]);
+      if (!response)
+        return;
+      flexible->surface_motion(displacement, velocity);
+      const Vec3 &u = displacement[at_waterline], &v = velocity[at_waterline], &top = displacement[at_top];
+      const coupling::InterfaceEnergy e = simulation.loop->energy();
+      response->write_row({system.time(), u.x(), u.y(), u.z(), v.x(), v.y(), v.z(), top.x(), top.y(),
+                           top.z(), e.structure_kinetic, e.structure_strain, e.work_by_ice_dem_side});
+    };
+    const auto timed = [&](auto &&output) {
+      const auto start = std::chrono::steady_clock::now();
+      output();
+      time.output += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
 
     const auto start = std::chrono::steady_clock::now();
     auto last_progress = start;
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-    write_frame();
-    write_forces();
+    timed(write_frame);
+    timed(write_forces);
     double next_frame = scene.run.frame_interval, next_force = scene.run.force_interval;
     int status = 0;
     try
       {
         while (system.time() < scene.run.end_time - 0.5 * system.time_step())
           {
-            system.step();
+            simulation.step();
             if (system.time() >= next_force - 1e-12)
               {
-                write_forces();
+                timed(write_forces);
                 next_force += scene.run.force_interval;
               }
             if (system.time() >= next_frame - 1e-12)
               {
-                write_frame();
+                timed(write_frame);
                 next_frame += scene.run.frame_interval;
               }
             const auto now = std::chrono::steady_clock::now();
@@ -196,14 +336,34 @@ namespace
         status = 3;
       }
     forces.flush();
-    write_summary(folder, system, force, elapsed(), c.scene_file);
+    if (response)
+      response->flush();
+    time.total = elapsed();
+    if (simulation.loop)
+      {
+        const coupling::CouplingTimes &t = simulation.loop->times();
+        time.dem = t.dem, time.mapping = t.mapping, time.structure = t.structure;
+      }
+    else
+      time.dem = time.total - time.output;
+    write_summary(folder, simulation, force, time, c.scene_file);
     std::printf("done: %llu steps, %.4g s simulated in %.1f s wall (%.3g particle-steps/s); "
                 "%zu bonds broken, %zu particles lost; output in %s\n",
-                static_cast<unsigned long long>(system.n_steps()), system.time(), elapsed(),
-                system.particles().size() * static_cast<double>(system.n_steps()) / elapsed(),
+                static_cast<unsigned long long>(system.n_steps()), system.time(), time.total,
+                system.particles().size() * static_cast<double>(system.n_steps()) / time.total,
                 system.broken_bonds().size(), system.n_lost_particles(), folder.c_str());
     std::printf("force on the structure [N]: Fx max %.3f mean %.3f std %.3f; Fz max %.3f mean %.3f\n",
                 force[0].max, force[0].mean(), force[0].std(), force[2].max, force[2].mean());
+    std::printf("time [s]: DEM %.2f, mapping %.2f, structure %.2f, output %.2f, total %.2f\n", time.dem,
+                time.mapping, time.structure, time.output, time.total);
+    if (flexible)
+      {
+        const coupling::InterfaceEnergy e = simulation.loop->energy();
+        std::printf("energy [J]: work by the ice on the structure %.4g (DEM side) / %.4g (structure "
+                    "side), structure kinetic %.4g + strain %.4g, dissipated %.4g\n",
+                    e.work_by_ice_dem_side, e.work_by_ice_structure_side, e.structure_kinetic,
+                    e.structure_strain, e.structure_dissipated);
+      }
     return status;
   }
 } // namespace
@@ -211,6 +371,7 @@ namespace
 int
 main(int argc, char **argv)
 {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1); // Trilinos, for the structure
   try
     {
       return run(parse_command_line(argc, argv));

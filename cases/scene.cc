@@ -132,18 +132,40 @@ namespace floe::cases
   void
   StructureParameters::declare(ParameterHandler &prm)
   {
+    const structure::StructureParameters d;
+    const auto number = [](double x) {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    };
     prm.enter_subsection("Structure");
-    prm.declare_entry("surface", "cone", Selection("cone|stl"), "the rigid wetted surface");
+    prm.declare_entry("surface", "cone", Selection("cone|stl"), "the wetted surface: the cone, or a rigid STL surface");
     prm.declare_entry("stl file", "", dealii::Patterns::Anything(), "for surface = stl: ASCII or binary STL [m]");
-    prm.declare_entry("cone angle", "55", Double(0, 90), "from horizontal [degrees]");
-    prm.declare_entry("waterline diameter", "0.381", Double(0), "[m]");
-    prm.declare_entry("neck depth", "0.135", Double(0), "below the waterline, where the shaft starts [m]");
-    prm.declare_entry("height above waterline", "0.1", Double(0), "top of the cone [m]");
-    prm.declare_entry("shaft depth", "0.5", Double(0), "bottom of the shaft below the waterline [m]");
-    prm.declare_entry("segments around", "64", Integer(8, 100000),
-                      "triangulation round the axis; 146 gives about the study's 11,680 triangles");
-    declare_material(prm, dem::Material{"steel", 2.0e11, 0.3, 7850.0});
+    prm.declare_entry("mode", "rigid", Selection("rigid|elastic|modal"),
+                      "rigid: fixed surface, no FE system (the study); elastic: full FE model; modal: its first modes");
+    prm.declare_entry("cone angle", number(d.cone.cone_angle_degrees), Double(0, 90), "from horizontal [degrees]");
+    prm.declare_entry("waterline diameter", number(d.cone.waterline_diameter), Double(0), "[m]");
+    prm.declare_entry("neck depth", number(d.cone.neck_depth), Double(0), "below the waterline, where the shaft starts [m]");
+    prm.declare_entry("height above waterline", number(d.cone.height_above_waterline), Double(0), "top of the cone [m]");
+    prm.declare_entry("shaft depth", number(d.cone.shaft_depth), Double(0), "the foundation, below the waterline [m]");
+    prm.declare_entry("wall thickness", number(d.wall_thickness), Double(0), "normal to the wall [m]");
+    prm.declare_entry("cells around", std::to_string(d.cells_around), Integer(6, 4096), "finite elements round the axis");
+    prm.declare_entry("cells through thickness", std::to_string(d.cells_through_thickness), Integer(1, 16), "");
+    prm.declare_entry("cell length", number(d.cell_length), Double(0), "target element length along the wall [m]");
+    prm.declare_entry("fe degree", std::to_string(d.fe_degree), Integer(1, 4), "Q_p elements; 2 keeps thin walls from locking");
+    prm.declare_entry("surface subdivisions", std::to_string(d.surface_subdivisions), Integer(1, 64),
+                      "DEM triangles: 2 s^2 per wetted FE face (16 x 15 faces, s = 5: 12,000, the study's 11,680)");
+    declare_material(prm, dem::Material{"steel", d.material.youngs_modulus, d.material.poisson_ratio, d.material.density});
     declare_interaction(prm, dem::InteractionProperties{0.1, 0.3, 0.0});
+    prm.declare_entry("foundation stiffness", "0", Double(0), "springs at the foundation [Pa/m]; 0: clamped");
+    prm.declare_entry("top mass", "0", Double(0), "lumped on the top face [kg]");
+    prm.declare_entry("damping ratio 1", "0.02", Double(0, 1), "Rayleigh: zeta at frequency 1 [-]");
+    prm.declare_entry("damping ratio 2", "0.02", Double(0, 1), "Rayleigh: zeta at frequency 2 [-]");
+    prm.declare_entry("damping frequency 1", "0", Double(0), "[Hz]; 0: the first natural frequency");
+    prm.declare_entry("damping frequency 2", "0", Double(0), "[Hz]; 0: the second natural frequency");
+    prm.declare_entry("hht alpha", "0", Double(0, 1.0 / 3.0), "0: Newmark average acceleration; up to 1/3: HHT numerical damping");
+    prm.declare_entry("modes", std::to_string(d.n_modes), Integer(1, 200), "natural modes computed (and kept by the modal model)");
+    prm.declare_entry("steps per exchange", "1", Integer(1, 100000), "DEM steps per structural step");
     prm.leave_subsection();
   }
 
@@ -151,20 +173,41 @@ namespace floe::cases
   StructureParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Structure");
-    surface                     = prm.get("surface");
-    stl_file                    = prm.get("stl file");
-    cone.cone_angle_degrees     = prm.get_double("cone angle");
-    cone.waterline_diameter     = prm.get_double("waterline diameter");
-    cone.neck_depth             = prm.get_double("neck depth");
-    cone.height_above_waterline = prm.get_double("height above waterline");
-    cone.shaft_depth            = prm.get_double("shaft depth");
-    segments_around             = prm.get_integer("segments around");
-    parse_material(prm, material);
+    surface  = prm.get("surface");
+    stl_file = prm.get("stl file");
+    structure::StructureParameters &m = model;
+    m.mode                         = structure::parse_structure_mode(prm.get("mode"));
+    m.cone.cone_angle_degrees      = prm.get_double("cone angle");
+    m.cone.waterline_diameter      = prm.get_double("waterline diameter");
+    m.cone.neck_depth              = prm.get_double("neck depth");
+    m.cone.height_above_waterline  = prm.get_double("height above waterline");
+    m.cone.shaft_depth             = prm.get_double("shaft depth");
+    m.wall_thickness               = prm.get_double("wall thickness");
+    m.cells_around                 = prm.get_integer("cells around");
+    m.cells_through_thickness      = prm.get_integer("cells through thickness");
+    m.cell_length                  = prm.get_double("cell length");
+    m.fe_degree                    = prm.get_integer("fe degree");
+    m.surface_subdivisions         = prm.get_integer("surface subdivisions");
+    m.material.youngs_modulus      = prm.get_double("youngs modulus");
+    m.material.poisson_ratio       = prm.get_double("poisson ratio");
+    m.material.density             = prm.get_double("density");
     parse_interaction(prm, interaction);
+    m.foundation_stiffness         = prm.get_double("foundation stiffness");
+    m.top_mass                     = prm.get_double("top mass");
+    m.damping.ratio_1              = prm.get_double("damping ratio 1");
+    m.damping.ratio_2              = prm.get_double("damping ratio 2");
+    m.damping.frequency_1          = prm.get_double("damping frequency 1");
+    m.damping.frequency_2          = prm.get_double("damping frequency 2");
+    m.integration.hht_alpha        = prm.get_double("hht alpha");
+    m.n_modes                      = prm.get_integer("modes");
+    steps_per_exchange             = prm.get_integer("steps per exchange");
     prm.leave_subsection();
     if (surface == "stl" && stl_file.empty())
       throw dem::InputError("parameter 'Structure/stl file' is empty, but 'Structure/surface' = stl");
-    cone.check();
+    if (surface == "stl" && m.mode != structure::StructureMode::rigid)
+      throw dem::InputError("parameter 'Structure/mode' = " + structure::to_string(m.mode) +
+                            " needs 'Structure/surface' = cone (an STL surface is rigid)");
+    m.check();
   }
 
   namespace
@@ -259,10 +302,16 @@ namespace floe::cases
     return scene;
   }
 
-  dem::System
+  const dem::TriangleMeshWall &
+  Simulation::wall() const
+  {
+    return std::get<dem::TriangleMeshWall>(system->walls().front());
+  }
+
+  Simulation
   Scene::build() const
   {
-    const structure::ConeGeometry &cone = structure.cone;
+    const structure::ConeGeometry &cone = structure.model.cone;
     // The sheet floats at its equilibrium draft and its front stands initial_gap off the
     // structure's waterline; it spans y in [-width/2, width/2].
     dem::HcpSheetParameters sheet;
@@ -296,15 +345,18 @@ namespace floe::cases
       Vec3(cone.centre.x() + 0.5 * cone.waterline_diameter + ice.length + margin,
            0.5 * ice.width + margin, cone.height_above_waterline + margin)};
 
-    dem::System system(std::move(particles), dem::MaterialTable({ice.material}, ice.interaction),
-                       parameters);
+    Simulation simulation;
+    simulation.system = std::make_unique<dem::System>(
+      std::move(particles), dem::MaterialTable({ice.material}, ice.interaction), parameters);
+    dem::System &system = *simulation.system;
     system.add_bonds(ice.bonds);
     if (water_enabled)
       system.set_water(water);
 
     dem::TriangleMeshWallParameters wall;
     wall.name        = "structure";
-    wall.material    = structure.material;
+    const structure::ElasticMaterial &steel = structure.model.material;
+    wall.material    = dem::Material{"structure", steel.youngs_modulus, steel.poisson_ratio, steel.density};
     wall.interaction = structure.interaction;
     if (structure.surface == "stl")
       {
@@ -314,12 +366,19 @@ namespace floe::cases
       }
     else
       {
-        const structure::SurfaceMesh mesh = structure::triangulate(cone, structure.segments_around);
-        wall.vertices.assign(mesh.vertices.begin(), mesh.vertices.end());
-        wall.triangles = mesh.triangles;
+        simulation.structure = structure::Structure::make(structure.model);
+        wall.vertices.assign(simulation.structure->surface_vertices().begin(),
+                             simulation.structure->surface_vertices().end());
+        wall.triangles = simulation.structure->surface_triangles();
       }
     system.add_wall(dem::TriangleMeshWall(wall));
     system.initialize();
-    return system;
+    if (simulation.structure)
+      {
+        simulation.structure->set_time_step(structure.steps_per_exchange * system.time_step());
+        simulation.loop = std::make_unique<coupling::CoSimulation>(system, 0, *simulation.structure,
+                                                                   structure.steps_per_exchange);
+      }
+    return simulation;
   }
 } // namespace floe::cases

@@ -1,13 +1,16 @@
 #pragma once
-// A scene file (.prm, deal.II's ParameterHandler) turned into a DEM system: level ice drifting
-// against a rigid structure surface (the study's set-up, cases.md section 2). One struct per
-// topic declares its parameters once (name, unit, range, meaning, default) and parses them into
-// the plain structs the solvers take; only this file and floe.cc speak to ParameterHandler.
+// A scene file (.prm, deal.II's ParameterHandler) turned into a simulation: level ice drifting
+// against the cone, rigid (the study's set-up, cases.md section 2) or elastic or modal (section
+// 3), coupled every step or every n steps. One struct per topic declares its parameters once
+// (name, unit, range, meaning, default) and parses them into the plain structs the solvers take;
+// only this file and floe.cc speak to ParameterHandler.
+#include "coupling/co_simulation.h"
 #include "dem/system.h"
-#include "structure/cone_geometry.h"
+#include "structure/structure_model.h"
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <memory>
 #include <string>
 
 namespace floe::cases
@@ -43,18 +46,31 @@ namespace floe::cases
     void        parse(dealii::ParameterHandler &prm);
   };
 
-  /// The structure's wetted surface, rigid: the parametric cone and shaft, or an STL file.
+  /// The structure: the cone (rigid, elastic or modal; its wetted surface is the DEM's mesh
+  /// wall), or a rigid surface read from an STL file; how it meets the ice; how often it
+  /// exchanges with the DEM.
   struct StructureParameters
   {
-    std::string                surface = "cone"; ///< cone | stl
-    std::string                stl_file;
-    structure::ConeGeometry    cone;
-    unsigned int               segments_around = 64;
-    dem::Material              material{"steel", 2.0e11, 0.3, 7850.0};
-    dem::InteractionProperties interaction{0.1, 0.3, 0.0};
+    std::string                    surface = "cone"; ///< cone | stl
+    std::string                    stl_file;
+    structure::StructureParameters model;
+    dem::InteractionProperties     interaction{0.1, 0.3, 0.0};
+    unsigned int                   steps_per_exchange = 1;
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm);
+  };
+
+  /// What a scene builds: the DEM system with the structure's surface as its wall 0, the
+  /// structure (none for an STL surface) and the loop that couples them.
+  struct Simulation
+  {
+    std::unique_ptr<dem::System>             system;
+    std::unique_ptr<structure::Structure>    structure;
+    std::unique_ptr<coupling::CoSimulation>  loop;
+
+    void step() { loop ? loop->step() : system->step(); }
+    const dem::TriangleMeshWall &wall() const;
   };
 
   /// All of a scene.
@@ -71,7 +87,8 @@ namespace floe::cases
     static Scene read(const std::string &file, const std::vector<std::string> &overrides,
                       dealii::ParameterHandler &prm);
 
-    /// Builds the DEM system (initialized: bonds formed, time step checked).
-    dem::System build() const;
+    /// Builds the simulation (DEM initialized: bonds formed, time step checked; the structure's
+    /// FE system and modes where elastic or modal).
+    Simulation build() const;
   };
 } // namespace floe::cases

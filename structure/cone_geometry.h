@@ -1,12 +1,8 @@
 #pragma once
-// The downward-breaking cone on its shaft (cases.md section 2) as a parametric surface, and its
-// triangulation for the DEM. This is geometry only: no finite elements and no particles. The
-// rigid mode uses the triangulation directly; the elastic model (deal.II) will mesh the same
-// surface. Coordinates: z up, the waterline at z = 0, the cone's axis through (x, y) = centre.
-#include <array>
-#include <cstdint>
-#include <vector>
-
+// The downward-breaking cone on its shaft (cases.md section 2) as a parametric surface: its
+// profile, checked for impossible geometry. Geometry only, no finite elements and no particles;
+// shell_mesh.h meshes it. Coordinates: z up, the waterline at z = 0, the cone's axis through
+// (x, y) = centre.
 #include <Eigen/Core>
 
 namespace floe::structure
@@ -27,17 +23,4 @@ namespace floe::structure
     double neck_diameter() const; ///< waterline diameter - 2 neck_depth / tan(angle) [m]
     double radius_at(double z) const; ///< surface radius at height z [m]
   };
-
-  /// A triangle mesh: vertices [m] and triangles (vertex indices, counter-clockwise seen from
-  /// outside, so that the right-hand normal points out of the structure).
-  struct SurfaceMesh
-  {
-    std::vector<Eigen::Vector3d>              vertices;
-    std::vector<std::array<std::uint32_t, 3>> triangles;
-  };
-
-  /// Triangulates the lateral surface with @p n_around segments round the axis and rings spaced
-  /// about as far apart as the segments at the waterline, with rings at the waterline and at the
-  /// neck. n_around = 146 gives about the study's 11,680 triangles.
-  SurfaceMesh triangulate(const ConeGeometry &cone, unsigned int n_around);
 } // namespace floe::structure

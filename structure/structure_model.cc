@@ -12,6 +12,8 @@
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/grid/tria.h>
 
+#include <stdexcept>
+
 namespace floe::structure
 {
   using namespace dealii;
@@ -28,11 +30,26 @@ namespace floe::structure
     SurfaceTriangulation surface;
   };
 
-  Structure::Structure(const StructureMode mode, const StructureParameters &parameters, const double time_step)
+  Structure::Structure(const StructureMode mode, const StructureParameters &parameters)
     : mode_(mode)
-    , time_step_(time_step)
     , geometry_(std::make_unique<Geometry>(parameters))
   {}
+
+  void
+  Structure::set_time_step(const double time_step)
+  {
+    if (time_step_ > 0.0)
+      throw std::logic_error("the structure's time step is set once");
+    dem::require_positive("structure time step", time_step, "s");
+    time_step_ = time_step;
+  }
+
+  void
+  Structure::require_time_step() const
+  {
+    if (time_step_ <= 0.0)
+      throw std::logic_error("Structure::advance() before set_time_step()");
+  }
 
   Structure::~Structure() = default;
 
@@ -57,6 +74,7 @@ namespace floe::structure
   void
   Structure::advance(const std::vector<Eigen::Vector3d> &)
   {
+    require_time_step();
     time_ += time_step_;
   }
 
@@ -114,19 +132,28 @@ namespace floe::structure
     class ElasticStructure : public Structure
     {
     public:
-      ElasticStructure(const StructureParameters &p, const double dt)
-        : Structure(StructureMode::elastic, p, dt)
+      ElasticStructure(const StructureParameters &p)
+        : Structure(StructureMode::elastic, p)
         , fe_(geometry_->triangulation, geometry_->mapping, geometry_->surface, p)
-        , integrator_(fe_.model, dt, p.integration.hht_alpha, fe_.mass_damping, fe_.stiffness_damping)
+        , hht_alpha_(p.integration.hht_alpha)
         , load_(fe_.model.make_vector())
+        , zero_(fe_.model.make_vector())
       {}
+
+      void set_time_step(const double dt) override
+      {
+        Structure::set_time_step(dt);
+        integrator_ = std::make_unique<NewmarkIntegrator>(fe_.model, dt, hht_alpha_, fe_.mass_damping,
+                                                          fe_.stiffness_damping);
+      }
 
       void advance(const std::vector<Eigen::Vector3d> &vertex_loads) override
       {
+        require_time_step();
         Timer timer;
         load_ = 0.0;
         fe_.to_surface.add_point_forces(vertex_loads, load_);
-        integrator_.advance(load_);
+        integrator_->advance(load_);
         time_ += time_step_;
         step_seconds_ += timer.wall_time();
         ++n_steps_;
@@ -135,30 +162,34 @@ namespace floe::structure
       void surface_motion(std::vector<Eigen::Vector3d> &displacement,
                           std::vector<Eigen::Vector3d> &velocity) const override
       {
-        fe_.to_surface.evaluate(integrator_.displacement(), displacement);
-        fe_.to_surface.evaluate(integrator_.velocity(), velocity);
+        fe_.to_surface.evaluate(integrator_ ? integrator_->displacement() : zero_, displacement);
+        fe_.to_surface.evaluate(integrator_ ? integrator_->velocity() : zero_, velocity);
       }
 
       StructureEnergy energy() const override
       {
-        return {integrator_.kinetic_energy(), integrator_.strain_energy(), integrator_.external_work()};
+        if (!integrator_)
+          return {};
+        return {integrator_->kinetic_energy(), integrator_->strain_energy(), integrator_->external_work()};
       }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
       StructureCost cost() const override
       {
-        return {fe_.model.n_dofs(), fe_.model.assembly_seconds(), integrator_.factorization_seconds(),
-                fe_.mode_seconds, step_seconds_, n_steps_};
+        return {fe_.model.n_dofs(), fe_.model.assembly_seconds(),
+                integrator_ ? integrator_->factorization_seconds() : 0.0, fe_.mode_seconds, step_seconds_, n_steps_};
       }
       bool write_vtu(const std::string &file) const override
       {
-        fe_.model.write_vtu(file, integrator_.displacement(), integrator_.velocity());
+        fe_.model.write_vtu(file, integrator_ ? integrator_->displacement() : zero_,
+                            integrator_ ? integrator_->velocity() : zero_);
         return true;
       }
 
     private:
-      FiniteElementStructure fe_;
-      NewmarkIntegrator      integrator_;
-      FeVector               load_;
+      FiniteElementStructure             fe_;
+      double                             hht_alpha_;
+      std::unique_ptr<NewmarkIntegrator> integrator_;
+      FeVector                           load_, zero_;
       double                 step_seconds_ = 0.0;
       unsigned long          n_steps_      = 0;
     };
@@ -166,19 +197,27 @@ namespace floe::structure
     class ModalStructure : public Structure
     {
     public:
-      ModalStructure(const StructureParameters &p, const double dt)
-        : Structure(StructureMode::modal, p, dt)
+      ModalStructure(const StructureParameters &p)
+        : Structure(StructureMode::modal, p)
         , fe_(geometry_->triangulation, geometry_->mapping, geometry_->surface, p)
-        , integrator_(kept(fe_.modes.omega, p.n_modes), damping_ratios(kept(fe_.modes.omega, p.n_modes)), dt)
-        , modal_force_(integrator_.n_modes())
+        , omega_(kept(fe_.modes.omega, p.n_modes))
+        , integrator_(omega_, damping_ratios(omega_), 0.0)
+        , modal_force_(omega_.size())
       {
-        shapes_at_surface_.resize(integrator_.n_modes());
-        for (std::size_t i = 0; i < integrator_.n_modes(); ++i)
+        shapes_at_surface_.resize(omega_.size());
+        for (std::size_t i = 0; i < omega_.size(); ++i)
           fe_.to_surface.evaluate(fe_.modes.shapes[i], shapes_at_surface_[i]);
+      }
+
+      void set_time_step(const double dt) override
+      {
+        Structure::set_time_step(dt);
+        integrator_ = ModalIntegrator(omega_, damping_ratios(omega_), dt);
       }
 
       void advance(const std::vector<Eigen::Vector3d> &vertex_loads) override
       {
+        require_time_step();
         Timer timer;
         const std::vector<double> q_before = integrator_.coordinates();
         for (std::size_t i = 0; i < integrator_.n_modes(); ++i)
@@ -245,6 +284,7 @@ namespace floe::structure
       }
 
       FiniteElementStructure                    fe_;
+      std::vector<double>                       omega_; ///< of the modes kept [rad/s]
       ModalIntegrator                           integrator_;
       std::vector<double>                       modal_force_;
       std::vector<std::vector<Eigen::Vector3d>> shapes_at_surface_; ///< [mode][vertex]
@@ -254,21 +294,19 @@ namespace floe::structure
   } // namespace
 
   std::unique_ptr<Structure>
-  Structure::make(const StructureParameters &parameters, const double time_step,
-                  const Eigen::Vector3d &rigid_velocity)
+  Structure::make(const StructureParameters &parameters, const Eigen::Vector3d &rigid_velocity)
   {
     parameters.check();
-    dem::require_positive("Run/time_step (structure)", time_step, "s");
     switch (parameters.mode)
       {
         case StructureMode::elastic:
-          return std::make_unique<ElasticStructure>(parameters, time_step);
+          return std::make_unique<ElasticStructure>(parameters);
         case StructureMode::modal:
-          return std::make_unique<ModalStructure>(parameters, time_step);
+          return std::make_unique<ModalStructure>(parameters);
         case StructureMode::rigid:
           break;
       }
-    std::unique_ptr<Structure> rigid(new Structure(StructureMode::rigid, parameters, time_step));
+    std::unique_ptr<Structure> rigid(new Structure(StructureMode::rigid, parameters));
     rigid->rigid_velocity_ = rigid_velocity;
     return rigid;
   }

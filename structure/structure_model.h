@@ -38,12 +38,16 @@ namespace floe::structure
   public:
     using Triangle = std::array<std::uint32_t, 3>;
 
-    /// Builds the structure of @p parameters (checked first: throws dem::InputError). The time
-    /// step of the structure is fixed here (elastic: the effective matrix is factorized for it).
+    /// Builds the structure of @p parameters (checked first: throws dem::InputError): the mesh
+    /// and surface, and for elastic and modal the FE system and its modes.
     /// @p rigid_velocity: the rigid mode's prescribed motion [m/s].
-    static std::unique_ptr<Structure> make(const StructureParameters &parameters, double time_step,
+    static std::unique_ptr<Structure> make(const StructureParameters &parameters,
                                            const Eigen::Vector3d &rigid_velocity = Eigen::Vector3d::Zero());
     virtual ~Structure();
+
+    /// Fixes the structural time step [s] (elastic: factorizes the effective matrix for it);
+    /// once, before the first advance().
+    virtual void set_time_step(double time_step);
 
     StructureMode mode() const { return mode_; }
     double        time_step() const { return time_step_; }
@@ -70,10 +74,12 @@ namespace floe::structure
 
   protected:
     struct Geometry; ///< the deal.II mesh, mapping and surface
-    Structure(StructureMode mode, const StructureParameters &parameters, double time_step);
+    Structure(StructureMode mode, const StructureParameters &parameters);
+    /// Throws std::logic_error unless set_time_step() was called.
+    void require_time_step() const;
 
     StructureMode             mode_;
-    double                    time_step_, time_ = 0.0;
+    double                    time_step_ = 0.0, time_ = 0.0;
     std::unique_ptr<Geometry> geometry_;
     Eigen::Vector3d           rigid_velocity_ = Eigen::Vector3d::Zero();
   };

@@ -41,8 +41,8 @@ namespace floe::structure
   void
   ElasticMaterial::check(const std::string &section) const
   {
-    require_positive(section + "/youngs_modulus", youngs_modulus, "Pa");
-    require_in_range(section + "/poisson_ratio", poisson_ratio, "", -1.0, Bound::open, 0.5, Bound::open);
+    require_positive(section + "/youngs modulus", youngs_modulus, "Pa");
+    require_in_range(section + "/poisson ratio", poisson_ratio, "", -1.0, Bound::open, 0.5, Bound::open);
     require_positive(section + "/density", density, "kg/m^3");
   }
 
@@ -77,33 +77,33 @@ namespace floe::structure
   {
     cone.check();
     const double neck_radius = 0.5 * cone.neck_diameter();
-    require_in_range(section + "/wall_thickness", wall_thickness,
+    require_in_range(section + "/wall thickness", wall_thickness,
                      "m (thinner than the shaft's radius)", 0.0, Bound::open, neck_radius, Bound::open);
-    require_in_range(section + "/cells_around", cells_around, "", 6, Bound::closed, 4096, Bound::closed);
-    require_in_range(section + "/cells_through_thickness", cells_through_thickness, "", 1,
+    require_in_range(section + "/cells around", cells_around, "", 6, Bound::closed, 4096, Bound::closed);
+    require_in_range(section + "/cells through thickness", cells_through_thickness, "", 1,
                      Bound::closed, 16, Bound::closed);
-    require_in_range(section + "/fe_degree", fe_degree, "", 1, Bound::closed, 4, Bound::closed);
-    require_in_range(section + "/surface_subdivisions", surface_subdivisions, "", 1, Bound::closed,
+    require_in_range(section + "/fe degree", fe_degree, "", 1, Bound::closed, 4, Bound::closed);
+    require_in_range(section + "/surface subdivisions", surface_subdivisions, "", 1, Bound::closed,
                      64, Bound::closed);
     // A cell must not be much longer than the shortest segment of the profile it meshes, nor so
     // short that the wall's cells become needles.
     const double shortest_segment = std::min(cone.neck_depth, cone.shaft_depth - cone.neck_depth);
-    require_in_range(section + "/cell_length", cell_length, "m (at most the shaft or neck length)",
+    require_in_range(section + "/cell length", cell_length, "m (at most the shaft or neck length)",
                      0.05 * wall_thickness, Bound::closed, shortest_segment, Bound::closed);
     const double circumferential = 2.0 * M_PI * neck_radius / cells_around;
-    require_in_range(section + "/cells_around", circumferential / wall_thickness,
+    require_in_range(section + "/cells around", circumferential / wall_thickness,
                      "(cell width round the neck / wall thickness: the mesh is too coarse to "
                      "represent the wall; raise cells_around)",
                      0.0, Bound::open, 50.0, Bound::closed);
     material.check(section);
-    dem::require_non_negative(section + "/foundation_stiffness", foundation_stiffness, "Pa/m");
-    dem::require_non_negative(section + "/top_mass", top_mass, "kg");
-    require_in_range(section + "/damping_ratio_1", damping.ratio_1, "", 0.0, Bound::closed, 1.0, Bound::open);
-    require_in_range(section + "/damping_ratio_2", damping.ratio_2, "", 0.0, Bound::closed, 1.0, Bound::open);
-    dem::require_non_negative(section + "/damping_frequency_1", damping.frequency_1, "Hz");
-    dem::require_non_negative(section + "/damping_frequency_2", damping.frequency_2, "Hz");
-    require_in_range(section + "/hht_alpha", integration.hht_alpha, "", 0.0, Bound::closed,
+    dem::require_non_negative(section + "/foundation stiffness", foundation_stiffness, "Pa/m");
+    dem::require_non_negative(section + "/top mass", top_mass, "kg");
+    require_in_range(section + "/damping ratio 1", damping.ratio_1, "", 0.0, Bound::closed, 1.0, Bound::open);
+    require_in_range(section + "/damping ratio 2", damping.ratio_2, "", 0.0, Bound::closed, 1.0, Bound::open);
+    dem::require_non_negative(section + "/damping frequency 1", damping.frequency_1, "Hz");
+    dem::require_non_negative(section + "/damping frequency 2", damping.frequency_2, "Hz");
+    require_in_range(section + "/hht alpha", integration.hht_alpha, "", 0.0, Bound::closed,
                      1.0 / 3.0, Bound::closed);
-    require_in_range(section + "/n_modes", n_modes, "", 1, Bound::closed, 200, Bound::closed);
+    require_in_range(section + "/modes", n_modes, "", 1, Bound::closed, 200, Bound::closed);
   }
 } // namespace floe::structure

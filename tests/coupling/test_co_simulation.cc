@@ -41,7 +41,8 @@ namespace
   Impact
   throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange)
   {
-    const auto cone = structure::Structure::make(p, steps_per_exchange * dt);
+    const auto cone = structure::Structure::make(p);
+    cone->set_time_step(steps_per_exchange * dt);
     dem::ParticleStore particles;
     // At the waterline, 1 mm off the 55-degree wall along its normal.
     const double slope = p.cone.cone_angle_degrees * M_PI / 180.0;

@@ -135,10 +135,12 @@ TEST(ModalModel, MatchesTheFullModelUnderALowFrequencyLoad)
   StructureParameters p; // the study's cone in steel, clamped at the foundation
   p.n_modes = 12;
   p.mode    = StructureMode::elastic;
-  const double dt = 2e-5;
-  auto full = Structure::make(p, dt);
+  const double dt = 5e-5;
+  auto full = Structure::make(p);
+  full->set_time_step(dt);
   p.mode = StructureMode::modal;
-  auto modal = Structure::make(p, dt);
+  auto modal = Structure::make(p);
+  modal->set_time_step(dt);
   const double f1 = full->natural_frequencies()[0];
   ASSERT_NEAR(modal->natural_frequencies()[0], f1, 1e-9 * f1);
 

@@ -177,7 +177,8 @@ TEST(RigidStructure, BuildsNoFiniteElementSystem)
 {
   StructureParameters p;
   p.mode = StructureMode::rigid;
-  const auto rigid = Structure::make(p, 1e-5, Eigen::Vector3d(0.01, 0, 0));
+  const auto rigid = Structure::make(p, Eigen::Vector3d(0.01, 0, 0));
+  rigid->set_time_step(1e-5);
   EXPECT_EQ(rigid->cost().dofs, 0u);
   EXPECT_TRUE(rigid->natural_frequencies().empty());
   EXPECT_FALSE(rigid->write_vtu("unused.vtu"));

@@ -125,21 +125,21 @@ TEST(StructureParameters, ImpossibleGeometryIsRefusedByName)
   StructureParameters p = study_cone();
   EXPECT_EQ(message(p), "");
   p.wall_thickness = 0.2;
-  EXPECT_NE(message(p).find("wall_thickness"), std::string::npos);
+  EXPECT_NE(message(p).find("wall thickness"), std::string::npos);
   p = study_cone();
   p.cone.shaft_depth = 0.1; // the foundation above the neck
-  EXPECT_NE(message(p).find("shaft_depth"), std::string::npos);
+  EXPECT_NE(message(p).find("shaft depth"), std::string::npos);
   p = study_cone();
   p.cone.cone_angle_degrees = 95.0;
-  EXPECT_NE(message(p).find("cone_angle"), std::string::npos);
+  EXPECT_NE(message(p).find("cone angle"), std::string::npos);
   p = study_cone();
   p.material.poisson_ratio = 0.5;
-  EXPECT_NE(message(p).find("poisson_ratio"), std::string::npos);
+  EXPECT_NE(message(p).find("poisson ratio"), std::string::npos);
   p = study_cone();
   p.material.youngs_modulus = -1.0;
-  EXPECT_NE(message(p).find("youngs_modulus"), std::string::npos);
+  EXPECT_NE(message(p).find("youngs modulus"), std::string::npos);
   p = study_cone();
   p.cells_around = 6;
   p.wall_thickness = 0.001; // 100 mm wide cells on a 1 mm wall
-  EXPECT_NE(message(p).find("cells_around"), std::string::npos);
+  EXPECT_NE(message(p).find("cells around"), std::string::npos);
 }
