@@ -1,5 +1,6 @@
 #include "dem/particles.h"
 
+#include "dem/checkpoint.h"
 #include "dem/permute.h"
 
 #include <cmath>
@@ -43,6 +44,25 @@ namespace floe::dem
     permute(motion, new_to_old);
     permute(id, new_to_old);
     permute(n_broken_bonds, new_to_old);
+  }
+
+  void
+  ParticleStore::archive_state(StateArchive &archive)
+  {
+    archive(position);
+    archive(velocity);
+    archive(angular_velocity);
+    archive(force);
+    archive(torque);
+    archive(radius);
+    archive(mass);
+    archive(inverse_mass);
+    archive(inverse_inertia);
+    archive(material);
+    archive(motion);
+    archive(id);
+    archive(n_broken_bonds);
+    archive(next_id_);
   }
 
   std::size_t

@@ -11,6 +11,8 @@
 
 namespace floe::dem
 {
+  class StateArchive;
+
   /// How a particle moves: by Newton's laws, or with a prescribed velocity (a pusher row).
   enum class Motion : std::int8_t
   {
@@ -38,6 +40,9 @@ namespace floe::dem
 
     /// Heap bytes held by the arrays.
     std::size_t memory_bytes() const;
+
+    /// Writes every array to, or reads it from, a checkpoint (dem/checkpoint.h).
+    void archive_state(StateArchive &archive);
 
     std::vector<Vec3> position;         ///< x [m]
     std::vector<Vec3> velocity;         ///< v [m/s]

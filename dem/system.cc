@@ -1,10 +1,13 @@
 #include "dem/system.h"
 
+#include "dem/checkpoint.h"
 #include "dem/contact/particle_contact.h"
 #include "dem/input_error.h"
 
 #include <cmath>
+#include <iterator>
 #include <sstream>
+#include <string>
 
 namespace floe::dem
 {
@@ -12,6 +15,15 @@ namespace floe::dem
   {
     /// Below this many particles a loop runs on one thread: waking threads would cost more.
     constexpr std::int64_t min_particles_for_threads = 4096;
+
+    /// The kind of a wall, for the scene check of a checkpoint.
+    std::string
+    wall_kind(const Wall &wall)
+    {
+      static const char *const kinds[] = {"plane", "cylinder", "triangle mesh"};
+      static_assert(std::variant_size_v<Wall> == std::size(kinds));
+      return kinds[wall.index()];
+    }
   } // namespace
 
   void
@@ -402,5 +414,84 @@ namespace floe::dem
   {
     return particles_.memory_bytes() + bonds_.memory_bytes() + neighbours_.memory_bytes() +
            position_at_build_.capacity() * sizeof(Vec3);
+  }
+
+  void
+  System::save_state(std::ostream &out) const
+  {
+    if (!initialized_)
+      throw std::logic_error("System::save_state() before initialize()");
+    StateArchive archive = StateArchive::writer(out);
+    // A writing archive only reads the fields: one list of them serves both directions.
+    const_cast<System &>(*this).archive_state(archive);
+  }
+
+  void
+  System::load_state(std::istream &in)
+  {
+    if (!initialized_)
+      throw std::logic_error("System::load_state() before initialize()");
+    StateArchive archive = StateArchive::reader(in);
+    archive_state(archive);
+    broken_per_slab_.assign(neighbours_.slabs().size(), {});
+  }
+
+  // The scene section comes first, so that a checkpoint of another scene is refused before
+  // anything changes. What the scene sets up (materials, bond model, water, parameters, the
+  // walls' geometry and coefficients) is the caller's to rebuild, and the time-step limits follow
+  // from it; max_displacement_squared_ and the neighbour list's grid are rebuilt before use, but
+  // the former is kept so that the state is whole between steps.
+  void
+  System::archive_state(StateArchive &archive)
+  {
+    archive.section("scene", [&] { archive_scene(archive); });
+    archive.section("time", [&] {
+      archive(time_);
+      archive(n_steps_);
+      archive(n_lost_);
+      archive(n_rebuilds_);
+    });
+    archive.section("particles", [&] {
+      particles_.archive_state(archive);
+      archive(slot_of_id_);
+      archive(point_loads_);
+    });
+    archive.section("bonds", [&] {
+      bonds_.archive_state(archive);
+      archive(broken_bonds_);
+    });
+    archive.section("neighbour list", [&] {
+      neighbours_.archive_state(archive);
+      archive(position_at_build_);
+      archive(max_displacement_squared_);
+    });
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      archive.section("wall " + std::to_string(w), [&] {
+        std::visit([&](auto &wall) { wall.archive_state(archive); }, walls_[w]);
+      });
+  }
+
+  void
+  System::archive_scene(StateArchive &archive)
+  {
+    archive.same<std::uint64_t>(particles_.size() + n_lost_, "the number of particles");
+    archive.same<std::uint64_t>(n_bonds_initial_, "the number of bonds formed");
+    archive.same<std::uint64_t>(materials_.n_materials(), "the number of materials");
+    archive.same(dt_, "the time step [s]");
+    archive.same(skin_, "the skin [m]");
+    archive.same<std::uint64_t>(walls_.size(), "the number of walls");
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      {
+        const std::string name = std::visit([](const auto &x) { return x.name(); }, walls_[w]);
+        const std::string wall = "wall " + std::to_string(w) + " ('" + name + "')";
+        archive.same(wall_kind(walls_[w]), "the kind of " + wall);
+        if (const auto *mesh = std::get_if<TriangleMeshWall>(&walls_[w]))
+          {
+            archive.same<std::uint64_t>(mesh->vertices().size(),
+                                        "the number of vertices of " + wall);
+            archive.same<std::uint64_t>(mesh->triangles().size(),
+                                        "the number of triangles of " + wall);
+          }
+      }
   }
 } // namespace floe::dem

@@ -8,6 +8,9 @@
 // One step:  half kick and drift (and the rebuild check)  ->  rebuild if needed (drop escaped
 // particles, sort, new neighbour list, wall candidates)  ->  forces (body forces, water, pair
 // contacts and bonds in colour-ordered slabs, walls)  ->  second half kick.
+//
+// A restart: build the scene again as for the first run, call initialize(), then load_state()
+// with what save_state() wrote; the run goes on as if never interrupted.
 #include "dem/bond/parallel_bond.h"
 #include "dem/material.h"
 #include "dem/particles.h"
@@ -16,11 +19,14 @@
 #include "dem/wall/wall.h"
 #include "dem/water/water.h"
 
+#include <iosfwd>
 #include <optional>
 #include <vector>
 
 namespace floe::dem
 {
+  class StateArchive;
+
   /// An axis-aligned box; particles whose centre leaves it are dropped and counted.
   struct DomainBox
   {
@@ -104,7 +110,21 @@ namespace floe::dem
     /// Heap bytes of particles, bonds and the neighbour list.
     std::size_t memory_bytes() const;
 
+    /// Writes everything that evolves (time, counters, particles, bonds, broken bonds, the
+    /// neighbour list and what decides its next rebuild, point loads, walls) to @p out, in the
+    /// binary format of dem/checkpoint.h. After initialize().
+    void save_state(std::ostream &out) const;
+
+    /// Restores a state written by save_state() into this system, built from the same scene and
+    /// initialize()d. A checkpoint of another scene (number of particles, bonds formed,
+    /// materials, walls and their kinds, mesh vertices or triangles, time step, skin) throws
+    /// InputError saying what differs, before anything changes; so does a damaged one, after
+    /// which the system is unusable.
+    void load_state(std::istream &in);
+
   private:
+    void archive_state(StateArchive &archive);
+    void archive_scene(StateArchive &archive);
     void kick_and_drift();
     void kick();
     bool needs_rebuild() const;

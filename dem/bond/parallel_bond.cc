@@ -1,5 +1,6 @@
 #include "dem/bond/parallel_bond.h"
 
+#include "dem/checkpoint.h"
 #include "dem/contact/particle_contact.h"
 #include "dem/input_error.h"
 #include "dem/permute.h"
@@ -269,5 +270,21 @@ namespace floe::dem
       return handed_over;
     keep_only(kept);
     return handed_over;
+  }
+
+  void
+  BondStore::archive_state(StateArchive &archive)
+  {
+    archive(first);
+    archive(second);
+    archive(length);
+    archive(radius);
+    archive(axial_stiffness);
+    archive(shear_stiffness);
+    archive(shear_force_on_second);
+    archive(twisting_moment);
+    archive(bending_moment_on_second);
+    archive(contact_history);
+    archive(state);
   }
 } // namespace floe::dem

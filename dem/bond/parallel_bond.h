@@ -17,6 +17,8 @@
 
 namespace floe::dem
 {
+  class StateArchive;
+
   /// The bond model of a scene: the bond material and its strengths (SI units).
   struct ParallelBondParameters
   {
@@ -68,6 +70,9 @@ namespace floe::dem
 
     /// Removes the broken bonds, returning their pairs' contact histories for the contact search.
     std::vector<PairHistory> remove_broken();
+
+    /// Writes every array to, or reads it from, a checkpoint (dem/checkpoint.h).
+    void archive_state(StateArchive &archive);
 
     // Per bond, structure of arrays.
     std::vector<std::uint32_t> first, second;       ///< particle slots, first < second

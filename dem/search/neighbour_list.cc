@@ -1,5 +1,7 @@
 #include "dem/search/neighbour_list.h"
 
+#include "dem/checkpoint.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -187,6 +189,16 @@ namespace floe::dem
               history[k] = carried->tangential_displacement;
         pair_begin[i + 1] = partner.size();
       }
+  }
+
+  void
+  NeighbourList::archive_state(StateArchive &archive)
+  {
+    archive(pair_begin);
+    archive(partner);
+    archive(history);
+    archive(slabs_);
+    archive(bond_begin_);
   }
 
   std::size_t

@@ -27,6 +27,8 @@
 
 namespace floe::dem
 {
+  class StateArchive;
+
   /// A run of consecutive particle slots, [begin, end).
   struct SlotRange
   {
@@ -53,6 +55,11 @@ namespace floe::dem
 
     std::size_t n_pairs() const { return partner.size(); }
     std::size_t memory_bytes() const;
+
+    /// Writes the list, its histories, slabs and bond ranges to, or reads them from, a
+    /// checkpoint (dem/checkpoint.h). The cell grid is not part of it: sort_order() lays a new
+    /// one at the next rebuild, before build() uses it.
+    void archive_state(StateArchive &archive);
 
     const std::vector<SlotRange> &slabs() const { return slabs_; }
     /// bond_begin()[i] .. bond_begin()[i + 1]: the bonds whose first slot is i.

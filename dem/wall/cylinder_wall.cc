@@ -80,6 +80,15 @@ namespace floe::dem
     axis_point_ += parameters_.velocity * dt;
   }
 
+  void
+  CylinderWall::archive_state(StateArchive &archive)
+  {
+    archive(axis_point_);
+    archive(axis_point_at_update_);
+    archive(updated_);
+    candidates_.archive_state(archive);
+  }
+
   Vec3
   CylinderWall::total_force() const
   {

@@ -74,6 +74,10 @@ namespace floe::dem
     const Vec3 &axis_point() const { return axis_point_; } ///< centre of the axis now [m]
     std::size_t n_candidates() const { return candidates_.size(); }
 
+    /// Writes the position, the candidates and their histories to, or reads them from, a
+    /// checkpoint (dem/checkpoint.h).
+    void archive_state(StateArchive &archive);
+
   private:
     CylinderWallParameters                parameters_;
     Vec3                                  axis_;          ///< unit

@@ -61,6 +61,15 @@ namespace floe::dem
     point_ += parameters_.velocity * dt;
   }
 
+  void
+  PlaneWall::archive_state(StateArchive &archive)
+  {
+    archive(point_);
+    archive(point_at_update_);
+    archive(updated_);
+    candidates_.archive_state(archive);
+  }
+
   Vec3
   PlaneWall::total_force() const
   {

@@ -69,6 +69,10 @@ namespace floe::dem
     const Vec3 &normal() const { return normal_; } ///< unit, towards the particles
     std::size_t n_candidates() const { return candidates_.size(); }
 
+    /// Writes the position, the candidates and their histories to, or reads them from, a
+    /// checkpoint (dem/checkpoint.h).
+    void archive_state(StateArchive &archive);
+
   private:
     PlaneWallParameters                   parameters_;
     Vec3                                  normal_;

@@ -1,5 +1,6 @@
 #include "dem/wall/triangle_mesh_wall.h"
 
+#include "dem/checkpoint.h"
 #include "dem/input_error.h"
 #include "dem/wall/wall_contact.h"
 
@@ -615,6 +616,33 @@ namespace floe::dem
     for (std::size_t v = 0; v < vertices_.size(); ++v)
       vertices_[v] += vertex_velocities_[v] * dt;
     update_triangle_areas();
+  }
+
+  // Only this step's contacts are stored: add_forces() begins by making them the previous ones,
+  // so the other buffers are scratch, sized as remap_contacts() leaves them.
+  void
+  TriangleMeshWall::archive_state(StateArchive &archive)
+  {
+    archive(vertices_);
+    archive(vertex_velocities_);
+    archive(vertices_at_update_);
+    archive(updated_);
+    archive(candidate_particles_);
+    archive(candidate_offsets_);
+    archive(candidate_triangles_);
+    archive(contacts_);
+    archive(n_contacts_);
+    archive(triangle_forces_);
+    archive(vertex_loads_);
+    archive(total_force_);
+    archive(total_moment_);
+    archive(n_contacts_total_);
+    if (archive.reading())
+      {
+        previous_contacts_.resize(contacts_.size());
+        n_previous_contacts_.assign(n_contacts_.size(), 0);
+        update_triangle_areas();
+      }
   }
 
   void

@@ -38,6 +38,8 @@
 
 namespace floe::dem
 {
+  class StateArchive;
+
   /// The parameters of a triangle-mesh wall, in SI units.
   struct TriangleMeshWallParameters
   {
@@ -110,6 +112,11 @@ namespace floe::dem
 
     std::size_t n_contacts() const { return n_contacts_total_; } ///< genuine, last add_forces()
     std::size_t n_candidate_pairs() const { return candidate_triangles_.size(); }
+
+    /// Writes the vertex motion, the candidates, the contacts with their histories and the loads
+    /// of the last step to, or reads them from, a checkpoint (dem/checkpoint.h). The mesh must
+    /// have as many vertices and triangles as the one that wrote it (System checks it).
+    void archive_state(StateArchive &archive);
 
   private:
     /// One particle–mesh contact, raw (any triangle within R) or genuine (after selection).

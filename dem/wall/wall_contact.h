@@ -7,6 +7,7 @@
 // of the particle materials against one wall, and the candidate list of the walls that touch a
 // particle at most once (a plane, a cylinder). It is not a wall itself: the triangle-mesh wall
 // keeps its own, per-feature contact lists.
+#include "dem/checkpoint.h"
 #include "dem/contact/hertz_mindlin.h"
 #include "dem/input_error.h"
 #include "dem/material.h"
@@ -156,6 +157,18 @@ namespace floe::dem
           total_force_on_wall_ -= force_[k];
           total_moment_on_wall_ -= moment_[k];
         }
+    }
+
+    /// Writes the candidates, their histories and loads to, or reads them from, a checkpoint.
+    void
+    archive_state(StateArchive &archive)
+    {
+      archive(slots_);
+      archive(tangential_displacement_);
+      archive(force_);
+      archive(moment_);
+      archive(total_force_on_wall_);
+      archive(total_moment_on_wall_);
     }
 
     std::size_t size() const { return slots_.size(); }
