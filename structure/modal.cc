@@ -1,9 +1,9 @@
 #include "structure/modal.h"
 
 #include "dem/input_error.h"
+#include "structure/sparse_cholesky.h"
 
 #include <deal.II/lac/arpack_solver.h>
-#include <deal.II/lac/trilinos_solver.h>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -14,24 +14,6 @@
 namespace floe::structure
 {
   using namespace dealii;
-
-  namespace
-  {
-    /// K^-1 as an operator for ARPACK's shift-invert mode, from one sparse direct factorization.
-    class StiffnessInverse
-    {
-    public:
-      explicit StiffnessInverse(const TrilinosWrappers::SparseMatrix &stiffness) : solver_(control_)
-      {
-        solver_.initialize(stiffness);
-      }
-      void vmult(FeVector &x, const FeVector &b) const { solver_.solve(x, b); }
-
-    private:
-      mutable SolverControl                  control_;
-      mutable TrilinosWrappers::SolverDirect solver_;
-    };
-  } // namespace
 
   std::vector<double>
   Modes::frequencies_hz() const
@@ -48,7 +30,7 @@ namespace floe::structure
       throw dem::InputError("parameter 'Structure/n_modes' = " + std::to_string(n_modes) +
                             " needs a finer mesh (the model has " + std::to_string(model.n_dofs()) +
                             " degrees of freedom)");
-    const StiffnessInverse inverse(model.stiffness_matrix());
+    const SparseCholesky inverse(model.stiffness_matrix()); // shift-invert about 0
     SolverControl control(10000, 1e-10);
     const unsigned int n_arnoldi = std::min<unsigned int>(std::max(2 * n_modes + 2, 20u), model.n_dofs() - 1);
     ArpackSolver solver(control, ArpackSolver::AdditionalData(n_arnoldi, ArpackSolver::largest_magnitude, true));

@@ -1,7 +1,5 @@
 #include "structure/newmark.h"
 
-#include <deal.II/base/timer.h>
-
 namespace floe::structure
 {
   using namespace dealii;
@@ -16,16 +14,14 @@ namespace floe::structure
     , gamma_(0.5 + hht_alpha)
     , mass_damping_(mass_damping)
     , stiffness_damping_(stiffness_damping)
-    , solver_(control_)
   {
-    Timer timer;
     // K_eff = M / (beta dt^2) + (1 - alpha) (gamma / (beta dt) C + K), C = a M + b K.
     const double c0 = 1.0 / (beta_ * dt_ * dt_), c3 = gamma_ / (beta_ * dt_);
-    effective_.copy_from(model.mass_matrix());
-    effective_ *= c0 + (1.0 - alpha_) * c3 * mass_damping_;
-    effective_.add((1.0 - alpha_) * (1.0 + c3 * stiffness_damping_), model.stiffness_matrix());
-    solver_.initialize(effective_);
-    factorization_seconds_ = timer.wall_time();
+    TrilinosWrappers::SparseMatrix effective;
+    effective.copy_from(model.mass_matrix());
+    effective *= c0 + (1.0 - alpha_) * c3 * mass_damping_;
+    effective.add((1.0 - alpha_) * (1.0 + c3 * stiffness_damping_), model.stiffness_matrix());
+    solver_ = std::make_unique<SparseCholesky>(effective);
     for (FeVector *x : {&u_, &v_, &a_, &f_, &rhs_, &y_mass_, &y_stiffness_, &u_next_})
       *x = model.make_vector();
   }
@@ -46,10 +42,7 @@ namespace floe::structure
         rhs_.add(-stiffness_damping_, y_stiffness_);
       }
     model_.constraints().set_zero(rhs_);
-    SolverControl control;
-    TrilinosWrappers::SolverDirect mass_solver(control);
-    mass_solver.initialize(model_.mass_matrix());
-    mass_solver.solve(a_, rhs_);
+    SparseCholesky(model_.mass_matrix()).solve(a_, rhs_);
     model_.constraints().set_zero(a_);
   }
 
@@ -75,7 +68,7 @@ namespace floe::structure
     model_.stiffness_matrix().vmult_add(rhs_, y_stiffness_);
     rhs_.add(1.0 - alpha_, f_next, alpha_, f_);
     model_.constraints().set_zero(rhs_);
-    solver_.solve(u_next_, rhs_);
+    solver_->solve(u_next_, rhs_);
 
     // a_n+1 = c0 (u_n+1 - u_n) - c1 v_n - c2 a_n; v_n+1 = v_n + dt ((1 - gamma) a_n + gamma a_n+1).
     FeVector &du = y_mass_;

@@ -3,12 +3,12 @@
 // method; alpha = 0 is Newmark's average acceleration (unconditionally stable, no numerical
 // damping: the free undamped system keeps its energy exactly), alpha in (0, 1/3] damps the
 // highest frequencies. C = a M + b K (Rayleigh). The time step is fixed, so the effective matrix
-// is constant: it is factorized once (sparse direct, Trilinos Amesos) and every step costs two
-// sparse products and one pair of triangular solves.
+// is constant: it is factorized once (sparse Cholesky) and every step costs two sparse products
+// and one pair of triangular solves.
 #include "structure/elastic_model.h"
+#include "structure/sparse_cholesky.h"
 
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_solver.h>
+#include <memory>
 
 namespace floe::structure
 {
@@ -34,15 +34,13 @@ namespace floe::structure
     double strain_energy() const;  ///< u^T K u / 2 [J]
     /// Work of the loads so far, sum of (f_n + f_n+1)/2 . (u_n+1 - u_n) [J].
     double external_work() const { return external_work_; }
-    double factorization_seconds() const { return factorization_seconds_; }
+    double factorization_seconds() const { return solver_->factorization_seconds(); }
 
   private:
     const ElasticModel &model_;
     double dt_, alpha_, beta_, gamma_, mass_damping_, stiffness_damping_;
-    dealii::TrilinosWrappers::SparseMatrix effective_;
-    dealii::SolverControl                  control_;
-    dealii::TrilinosWrappers::SolverDirect solver_;
+    std::unique_ptr<SparseCholesky> solver_; ///< of the effective matrix
     FeVector u_, v_, a_, f_, rhs_, y_mass_, y_stiffness_, u_next_;
-    double   external_work_ = 0.0, factorization_seconds_ = 0.0;
+    double   external_work_ = 0.0;
   };
 } // namespace floe::structure

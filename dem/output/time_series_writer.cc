@@ -3,6 +3,7 @@
 #include "dem/input_error.h"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <locale>
 #include <stdexcept>
@@ -20,30 +21,72 @@ namespace floe::dem
     }
   } // namespace
 
+  TimeSeriesWriter::TimeSeriesWriter(const std::string &path, const std::size_t n_columns,
+                                     const unsigned int flush_interval, const std::size_t n_rows)
+    : path_(path)
+    , n_columns_(n_columns)
+    , flush_interval_(flush_interval)
+    , n_rows_(n_rows)
+  {
+    require_in_range("time series '" + path + "': flush_interval", flush_interval, "rows", 1.0,
+                     Bound::closed, HUGE_VAL, Bound::open);
+  }
+
   TimeSeriesWriter::TimeSeriesWriter(const std::string              &path,
                                      const std::vector<std::string> &column_names,
                                      const unsigned int              flush_interval)
-    : path_(path)
-    , n_columns_(column_names.size())
-    , flush_interval_(flush_interval)
+    : TimeSeriesWriter(path, column_names.size(), flush_interval, 0)
   {
-    require_in_range("time series '" + path + "': number of columns", n_columns_, "", 1.0,
-                     Bound::closed, HUGE_VAL, Bound::open);
-    require_in_range("time series '" + path + "': flush_interval", flush_interval, "rows", 1.0,
-                     Bound::closed, HUGE_VAL, Bound::open);
-    for (const std::string &name : column_names)
-      check_column_name(path, name);
+    const std::string first_line = header(path, column_names);
+    open(std::ios::out | std::ios::trunc);
+    file_ << first_line;
+    flush();
+  }
 
-    file_.open(path, std::ios::out | std::ios::trunc);
+  TimeSeriesWriter
+  TimeSeriesWriter::resume(const std::string &path, const std::vector<std::string> &column_names,
+                           const std::size_t rows_kept, const unsigned int flush_interval)
+  {
+    const std::string first_line = header(path, column_names);
+    std::ifstream     in(path, std::ios::binary);
+    std::string       line;
+    if (!std::getline(in, line) || line + '\n' != first_line)
+      throw InputError("time series '" + path + "' to continue is missing or has another header");
+    for (std::size_t row = 0; row < rows_kept; ++row)
+      if (!std::getline(in, line))
+        throw InputError("time series '" + path + "' holds " + std::to_string(row) +
+                         " rows, fewer than the " + std::to_string(rows_kept) + " of the checkpoint");
+    const auto end_of_kept = static_cast<std::uintmax_t>(in.tellg());
+    in.close();
+    std::filesystem::resize_file(path, end_of_kept);
+    TimeSeriesWriter writer(path, column_names.size(), flush_interval, rows_kept);
+    writer.open(std::ios::out | std::ios::app);
+    return writer;
+  }
+
+  std::string
+  TimeSeriesWriter::header(const std::string &path, const std::vector<std::string> &column_names)
+  {
+    require_in_range("time series '" + path + "': number of columns", column_names.size(), "", 1.0,
+                     Bound::closed, HUGE_VAL, Bound::open);
+    std::string line;
+    for (const std::string &name : column_names)
+      {
+        check_column_name(path, name);
+        line += (line.empty() ? "" : ",") + name;
+      }
+    return line + '\n';
+  }
+
+  void
+  TimeSeriesWriter::open(const std::ios::openmode mode)
+  {
+    file_.open(path_, mode);
     if (!file_)
-      throw InputError("cannot open the time series file '" + path + "' for writing");
+      throw InputError("cannot open the time series file '" + path_ + "' for writing");
     // The "C" locale prints a point as the decimal separator whatever the user's locale says.
     file_.imbue(std::locale::classic());
     file_.precision(std::numeric_limits<double>::max_digits10);
-    for (std::size_t k = 0; k < n_columns_; ++k)
-      file_ << (k == 0 ? "" : ",") << column_names[k];
-    file_ << '\n';
-    flush();
   }
 
   void

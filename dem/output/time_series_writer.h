@@ -23,6 +23,14 @@ namespace floe::dem
                      const std::vector<std::string> &column_names,
                      unsigned int                    flush_interval = 64);
 
+    /// Continues the series in @p path after its first @p rows_kept rows (a restarted run):
+    /// the rows after them, written after the checkpoint, are cut off, so that no row is lost or
+    /// written twice. Throws InputError when the file has another header or fewer rows.
+    static TimeSeriesWriter resume(const std::string              &path,
+                                   const std::vector<std::string> &column_names,
+                                   std::size_t                     rows_kept,
+                                   unsigned int                    flush_interval = 64);
+
     /// Appends one row; @p values holds one number per column, in the header's order
     /// (std::invalid_argument otherwise). NaN and infinity print as nan and inf.
     void write_row(const std::vector<double> &values);
@@ -47,6 +55,11 @@ namespace floe::dem
     }
 
   private:
+    TimeSeriesWriter(const std::string &path, std::size_t n_columns, unsigned int flush_interval,
+                     std::size_t n_rows);
+    void open(std::ios::openmode mode);
+    static std::string header(const std::string &path, const std::vector<std::string> &column_names);
+
     std::string   path_;
     std::ofstream file_;
     std::size_t   n_columns_;

@@ -52,6 +52,13 @@ namespace floe::dem
                     const std::vector<std::array<std::uint32_t, 3>> &triangles,
                     const std::vector<Vec3>                         &triangle_forces);
 
+    /// (time [s], path relative to the .pvd) of every frame written, for a checkpoint.
+    const std::vector<std::pair<double, std::string>> &frames() const { return frames_; }
+
+    /// Continues a series whose first frames are @p frames (from a checkpoint): the next frame
+    /// gets the next number, and the collection lists those frames and the new ones.
+    void resume(std::vector<std::pair<double, std::string>> frames) { frames_ = std::move(frames); }
+
     /// The .pvd file that ParaView opens.
     const std::filesystem::path &
     collection_path() const

@@ -96,3 +96,25 @@ TEST(TimeSeriesWriter, ErrorsNameThePathOrColumn)
   EXPECT_THROW(writer.write_row({1.0}), std::invalid_argument);
   std::filesystem::remove(path);
 }
+
+TEST(TimeSeriesWriter, ResumeCutsTheRowsAfterTheCheckpointAndAppends)
+{
+  // A run wrote 5 rows, its checkpoint was taken after row 3: the restart keeps rows 1-3 and
+  // writes row 4 again, so that the file holds every row once.
+  const std::string              path = temporary_path("resume.csv");
+  const std::vector<std::string> columns{"t_s", "Fx_N"};
+  {
+    TimeSeriesWriter writer(path, columns);
+    for (int row = 1; row <= 5; ++row)
+      writer.write_row({double(row), 10.0 * row});
+  }
+  {
+    TimeSeriesWriter writer = TimeSeriesWriter::resume(path, columns, 3);
+    EXPECT_EQ(writer.n_rows(), 3u);
+    writer.write_row({4.0, 40.0});
+  }
+  EXPECT_EQ(lines_of(path), (std::vector<std::string>{"t_s,Fx_N", "1,10", "2,20", "3,30", "4,40"}));
+  EXPECT_THROW(TimeSeriesWriter::resume(path, {"t_s", "Fz_N"}, 3), InputError);
+  EXPECT_THROW(TimeSeriesWriter::resume(path, columns, 9), InputError);
+  std::filesystem::remove(path);
+}
