@@ -2,7 +2,12 @@
 // what users read.
 //
 //   floe run   SCENE.prm [--set section/key=value ...] [-o DIR]
+//   floe run   --restart DIR [--set "Run/end time=T"]
 //   floe check SCENE.prm [--set section/key=value ...]
+//
+// A run writes a checkpoint (DIR/checkpoint.bin, atomically) every Run/checkpoint interval of
+// simulated time and when it is interrupted (SIGINT, SIGTERM); --restart continues it from there
+// to the same result as an uninterrupted run, every time-series row and frame once.
 //
 // `check` builds the scene and prints what the run will be, without running it. `run` writes
 // into DIR (default out/<scene name>): scene.prm (the parameters used, every value), forces.csv
@@ -23,6 +28,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -38,26 +44,37 @@ namespace
   {
     std::string              command, scene_file, output;
     std::vector<std::string> overrides;
+    bool                     restart = false; ///< continue the run in `output`
   };
 
   CommandLine
   parse_command_line(int argc, char **argv)
   {
-    const std::string usage =
-      "usage: floe run|check SCENE.prm [--set section/key=value ...] [-o DIR]";
+    const std::string usage = "usage: floe run|check SCENE.prm [--set section/key=value ...] [-o DIR]"
+                              " | floe run --restart DIR [--set \"Run/end time=T\"]";
     if (argc < 3)
       throw dem::InputError(usage);
     CommandLine c{argv[1], argv[2], "", {}};
     if (c.command != "run" && c.command != "check")
       throw dem::InputError("unknown command '" + c.command + "'; " + usage);
-    for (int k = 3; k < argc; ++k)
+    int first_option = 3;
+    if (c.scene_file == "--restart")
+      {
+        if (argc < 4 || c.command != "run")
+          throw dem::InputError(usage);
+        c.restart    = true;
+        c.output     = argv[3];
+        c.scene_file = (std::filesystem::path(c.output) / "scene.prm").string();
+        first_option = 4;
+      }
+    for (int k = first_option; k < argc; ++k)
       {
         const std::string option = argv[k];
         if (k + 1 >= argc)
           throw dem::InputError("option '" + option + "' needs a value; " + usage);
         if (option == "--set")
           c.overrides.push_back(argv[++k]);
-        else if (option == "-o")
+        else if (option == "-o" && !c.restart)
           c.output = argv[++k];
         else
           throw dem::InputError("unknown option '" + option + "'; " + usage);
@@ -211,10 +228,98 @@ namespace
       std::filesystem::rename(partial, pvd);
     }
 
+    std::vector<std::pair<double, std::string>> &frames() { return frames_; }
+
   private:
     std::filesystem::path                        folder_;
     std::vector<std::pair<double, std::string>> frames_;
   };
+
+  /// What a run keeps besides the simulation's own state, for a checkpoint: the force
+  /// statistics, the next output times, the rows of the time series and the wall time so far.
+  struct Monitors
+  {
+    Statistics  force[3];
+    double      next_frame = 0.0, next_force = 0.0, next_checkpoint = 0.0;
+    std::size_t force_rows = 0, response_rows = 0;
+    Timings     time;
+  };
+
+  /// A frame list (time, file) through the archive.
+  void
+  archive_frames(dem::StateArchive &archive, std::vector<std::pair<double, std::string>> &frames)
+  {
+    std::vector<double> times;
+    for (const auto &frame : frames)
+      times.push_back(frame.first);
+    archive(times);
+    frames.resize(times.size());
+    for (std::size_t k = 0; k < frames.size(); ++k)
+      {
+        frames[k].first = times[k];
+        archive(frames[k].second);
+      }
+  }
+
+  /// The frame lists of the run's VTK series.
+  struct FrameLists
+  {
+    std::vector<std::pair<double, std::string>> particles, surface, structure;
+  };
+
+  /// Writes or reads the part of a checkpoint that follows the DEM's state.
+  void
+  archive_run(dem::StateArchive &archive, cases::Simulation &simulation, Monitors &monitors, FrameLists &frames)
+  {
+    archive.section("run", [&] {
+      archive(monitors);
+      archive_frames(archive, frames.particles);
+      archive_frames(archive, frames.surface);
+      archive_frames(archive, frames.structure);
+    });
+    if (simulation.loop)
+      simulation.loop->archive_state(archive);
+  }
+
+  const char *checkpoint_name = "checkpoint.bin";
+
+  /// Writes DIR/checkpoint.bin through a temporary file and a rename: a checkpoint is whole or absent.
+  void
+  write_checkpoint(const std::filesystem::path &folder, cases::Simulation &simulation, Monitors &monitors,
+                   FrameLists frames)
+  {
+    const std::filesystem::path partial = folder / (std::string(checkpoint_name) + ".part");
+    {
+      std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+      simulation.system->save_state(out);
+      dem::StateArchive archive = dem::StateArchive::writer(out);
+      archive_run(archive, simulation, monitors, frames);
+      if (!out.flush())
+        throw std::runtime_error("cannot write the checkpoint '" + partial.string() + "'");
+    }
+    std::filesystem::rename(partial, folder / checkpoint_name);
+  }
+
+  /// Reads DIR/checkpoint.bin into a simulation built from the run's scene.prm.
+  void
+  read_checkpoint(const std::filesystem::path &folder, cases::Simulation &simulation, Monitors &monitors,
+                  FrameLists &frames)
+  {
+    std::ifstream in(folder / checkpoint_name, std::ios::binary);
+    if (!in)
+      throw dem::InputError("no checkpoint to restart from in '" + folder.string() + "'");
+    simulation.system->load_state(in);
+    dem::StateArchive archive = dem::StateArchive::reader(in);
+    archive_run(archive, simulation, monitors, frames);
+  }
+
+  /// The signal that asked the run to stop (SIGINT, SIGTERM), or 0.
+  volatile std::sig_atomic_t stop_signal = 0;
+  extern "C" void
+  on_stop_signal(int signal)
+  {
+    stop_signal = signal;
+  }
 
   int
   run(const CommandLine &c)
@@ -231,12 +336,30 @@ namespace
 
     // Everything checked: from here on the run writes.
     const std::filesystem::path folder(c.output);
-    std::filesystem::create_directories(folder);
-    prm.print_parameters((folder / "scene.prm").string(), dealii::ParameterHandler::PRM);
-    dem::TimeSeriesWriter forces((folder / "forces.csv").string(),
-                                 {"t_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm",
-                                  "broken_bonds", "particles"});
+    Monitors   monitors;
+    FrameLists frames;
+    if (c.restart)
+      {
+        read_checkpoint(folder, simulation, monitors, frames);
+        std::printf("restarting at t = %.6g s, step %llu\n", system.time(),
+                    static_cast<unsigned long long>(system.n_steps()));
+      }
+    else
+      {
+        std::filesystem::create_directories(folder);
+        prm.print_parameters((folder / "scene.prm").string(), dealii::ParameterHandler::PRM);
+        monitors.next_checkpoint = scene.run.checkpoint_interval;
+      }
+    const auto series = [&](const std::string &name, const std::vector<std::string> &columns, std::size_t rows) {
+      const std::string path = (folder / name).string();
+      return std::make_unique<dem::TimeSeriesWriter>(c.restart ? dem::TimeSeriesWriter::resume(path, columns, rows)
+                                                               : dem::TimeSeriesWriter(path, columns));
+    };
+    const auto forces = series("forces.csv", {"t_s", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm",
+                                              "broken_bonds", "particles"}, monitors.force_rows);
     dem::VtkSeriesWriter particle_frames(folder, "particles"), surface_frames(folder, "surface");
+    particle_frames.resume(frames.particles);
+    surface_frames.resume(frames.surface);
     const structure::Structure *flexible =
       simulation.structure && simulation.structure->mode() != structure::StructureMode::rigid
         ? simulation.structure.get() : nullptr;
@@ -245,13 +368,13 @@ namespace
     std::size_t at_waterline = 0, at_top = 0;
     if (flexible)
       {
-        response = std::make_unique<dem::TimeSeriesWriter>(
-          (folder / "response.csv").string(),
-          std::vector<std::string>{"t_s", "waterline_ux_m", "waterline_uy_m", "waterline_uz_m",
-                                   "waterline_vx_m_s", "waterline_vy_m_s", "waterline_vz_m_s",
-                                   "top_ux_m", "top_uy_m", "top_uz_m", "kinetic_J", "strain_J",
-                                   "work_by_ice_J"});
+        response = series("response.csv",
+                          {"t_s", "waterline_ux_m", "waterline_uy_m", "waterline_uz_m", "waterline_vx_m_s",
+                           "waterline_vy_m_s", "waterline_vz_m_s", "top_ux_m", "top_uy_m", "top_uz_m",
+                           "kinetic_J", "strain_J", "work_by_ice_J"},
+                          monitors.response_rows);
         structure_frames = std::make_unique<StructureFrames>(folder);
+        structure_frames->frames() = frames.structure;
         // The probes: the ice side of the waterline and of the top ring.
         const structure::ConeGeometry &cone = scene.structure.model.cone;
         const Vec3 axis(cone.centre.x(), cone.centre.y(), 0.0);
@@ -259,8 +382,8 @@ namespace
         const double top = cone.height_above_waterline;
         at_top = nearest_vertex(flexible->surface_vertices(), axis + Vec3(-cone.radius_at(top), 0.0, top));
       }
-    Statistics force[3];
-    Timings time;
+    Statistics (&force)[3] = monitors.force;
+    Timings &time = monitors.time;
     std::vector<Vec3> displacement, velocity;
 
     const auto write_frame = [&] {
@@ -273,9 +396,9 @@ namespace
     const auto write_forces = [&] {
       const dem::TriangleMeshWall &wall = simulation.wall();
       const Vec3 f = wall.total_force(), m = wall.total_moment();
-      forces.write_row({system.time(), f.x(), f.y(), f.z(), m.x(), m.y(), m.z(),
-                        static_cast<double>(system.broken_bonds().size()),
-                        static_cast<double>(system.particles().size())});
+      forces->write_row({system.time(), f.x(), f.y(), f.z(), m.x(), m.y(), m.z(),
+                         static_cast<double>(system.broken_bonds().size()),
+                         static_cast<double>(system.particles().size())});
       for (int k = 0; k < 3; ++k)
         force[k].add(f[k]);
       if (!response)
@@ -286,45 +409,81 @@ namespace
       response->write_row({system.time(), u.x(), u.y(), u.z(), v.x(), v.y(), v.z(), top.x(), top.y(),
                            top.z(), e.structure_kinetic, e.structure_strain, e.work_by_ice_dem_side});
     };
+    const auto checkpoint = [&] {
+      forces->flush();
+      if (response)
+        response->flush();
+      monitors.force_rows    = forces->n_rows();
+      monitors.response_rows = response ? response->n_rows() : 0;
+      write_checkpoint(folder, simulation, monitors,
+                       {particle_frames.frames(), surface_frames.frames(),
+                        structure_frames ? structure_frames->frames() : std::vector<std::pair<double, std::string>>{}});
+    };
     const auto timed = [&](auto &&output) {
       const auto start = std::chrono::steady_clock::now();
       output();
       time.output += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
 
+    const double wall_before = time.total; // of the runs before a restart
     const auto start = std::chrono::steady_clock::now();
     auto last_progress = start;
-    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-    timed(write_frame);
-    timed(write_forces);
-    double next_frame = scene.run.frame_interval, next_force = scene.run.force_interval;
+    const auto elapsed = [&] {
+      return wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    if (!c.restart)
+      {
+        timed(write_frame);
+        timed(write_forces);
+        monitors.next_frame = scene.run.frame_interval, monitors.next_force = scene.run.force_interval;
+      }
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    const std::uint64_t first_step = system.n_steps();
     int status = 0;
     try
       {
         while (system.time() < scene.run.end_time - 0.5 * system.time_step())
           {
             simulation.step();
-            if (system.time() >= next_force - 1e-12)
+            if (system.time() >= monitors.next_force - 1e-12)
               {
                 timed(write_forces);
-                next_force += scene.run.force_interval;
+                monitors.next_force += scene.run.force_interval;
               }
-            if (system.time() >= next_frame - 1e-12)
+            if (system.time() >= monitors.next_frame - 1e-12)
               {
                 timed(write_frame);
-                next_frame += scene.run.frame_interval;
+                monitors.next_frame += scene.run.frame_interval;
+              }
+            if (scene.run.checkpoint_interval > 0.0 && system.time() >= monitors.next_checkpoint - 1e-12)
+              {
+                monitors.next_checkpoint += scene.run.checkpoint_interval;
+                time.total = elapsed();
+                timed(checkpoint);
+              }
+            if (stop_signal)
+              {
+                time.total = elapsed();
+                timed(checkpoint);
+                std::fprintf(stderr, "floe: interrupted at t = %.6g s (step %llu); checkpoint written: "
+                                     "continue with floe run --restart %s\n", system.time(),
+                             static_cast<unsigned long long>(system.n_steps()), folder.c_str());
+                status = 128 + stop_signal;
+                break;
               }
             const auto now = std::chrono::steady_clock::now();
             if (std::chrono::duration<double>(now - last_progress).count() > scene.run.progress_seconds)
               {
                 last_progress = now;
-                const double seconds = elapsed(), fraction = system.time() / scene.run.end_time;
+                const double seconds = std::chrono::duration<double>(now - start).count();
+                const double fraction = system.time() / scene.run.end_time;
+                const double rate = system.particles().size() * static_cast<double>(system.n_steps() - first_step) / seconds;
                 std::printf("t = %.4f s (%.1f %%), step %llu, %.3g particle-steps/s, broken bonds "
                             "%zu, lost %zu, about %.0f s left\n",
-                            system.time(), 100 * fraction, static_cast<unsigned long long>(system.n_steps()),
-                            system.particles().size() * static_cast<double>(system.n_steps()) / seconds,
+                            system.time(), 100 * fraction, static_cast<unsigned long long>(system.n_steps()), rate,
                             system.broken_bonds().size(), system.n_lost_particles(),
-                            seconds * (1 - fraction) / fraction);
+                            (scene.run.end_time - system.time()) / system.time_step() * system.particles().size() / rate);
                 std::fflush(stdout);
               }
           }
@@ -335,7 +494,7 @@ namespace
                   << folder << '\n';
         status = 3;
       }
-    forces.flush();
+    forces->flush();
     if (response)
       response->flush();
     time.total = elapsed();
@@ -347,8 +506,8 @@ namespace
     else
       time.dem = time.total - time.output;
     write_summary(folder, simulation, force, time, c.scene_file);
-    std::printf("done: %llu steps, %.4g s simulated in %.1f s wall (%.3g particle-steps/s); "
-                "%zu bonds broken, %zu particles lost; output in %s\n",
+    std::printf("%s: %llu steps, %.4g s simulated in %.1f s wall (%.3g particle-steps/s); "
+                "%zu bonds broken, %zu particles lost; output in %s\n", status ? "stopped" : "done",
                 static_cast<unsigned long long>(system.n_steps()), system.time(), time.total,
                 system.particles().size() * static_cast<double>(system.n_steps()) / time.total,
                 system.broken_bonds().size(), system.n_lost_particles(), folder.c_str());

@@ -62,6 +62,8 @@ namespace floe::cases
     prm.declare_entry("frame interval", "0.02", Double(0), "between VTK frames [s]");
     prm.declare_entry("force interval", "0.0002", Double(0), "between rows of forces.csv [s]");
     prm.declare_entry("progress interval", "10", Double(0), "wall time between progress lines [s]");
+    prm.declare_entry("checkpoint interval", "0.1", Double(0),
+                      "simulated time between checkpoints [s]; 0: only when interrupted (SIGINT, SIGTERM)");
     prm.declare_entry("threads", "0", Integer(0, 1024), "0: all cores");
     prm.leave_subsection();
   }
@@ -75,6 +77,7 @@ namespace floe::cases
     frame_interval   = prm.get_double("frame interval");
     force_interval   = prm.get_double("force interval");
     progress_seconds = prm.get_double("progress interval");
+    checkpoint_interval = prm.get_double("checkpoint interval");
     threads          = prm.get_integer("threads");
     prm.leave_subsection();
     dem::require_positive("Run/end time", end_time, "s");

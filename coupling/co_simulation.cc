@@ -113,6 +113,24 @@ namespace floe::coupling
     advance_structure();
   }
 
+  void
+  CoSimulation::archive_state(dem::StateArchive &archive)
+  {
+    archive.section("coupling", [&] {
+      archive.same(steps_per_exchange_, "the DEM steps per exchange");
+      archive(step_in_window_);
+      for (std::vector<dem::Vec3> *v : {&load_sum_, &average_load_, &displacement_0_, &velocity_0_,
+                                        &displacement_1_, &velocity_1_})
+        archive(*v);
+      archive(work_dem_side_);
+      archive(times_);
+      std::vector<double> structure_state = structure_.state();
+      archive(structure_state);
+      if (archive.reading())
+        structure_.restore(structure_state);
+    });
+  }
+
   InterfaceEnergy
   CoSimulation::energy() const
   {

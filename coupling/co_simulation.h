@@ -9,6 +9,7 @@
 // measured on both sides: on the DEM side as the sum of vertex load . vertex velocity dt, on the
 // structure side by its integrator; their difference (the lag of one window) is reported. In
 // rigid mode the loop is the DEM alone: the mesh moves with its own prescribed velocity.
+#include "dem/checkpoint.h"
 #include "dem/system.h"
 #include "structure/structure_model.h"
 
@@ -46,6 +47,10 @@ namespace floe::coupling
 
     /// One DEM step, and a structural step where a window ends.
     void step();
+
+    /// Writes or reads (a restart) the loop's state and the structure's: the DEM system's own
+    /// state goes through dem::System::save_state()/load_state().
+    void archive_state(dem::StateArchive &archive);
 
     unsigned int          steps_per_exchange() const { return steps_per_exchange_; }
     const CouplingTimes  &times() const { return times_; }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 namespace floe::structure
 {
@@ -88,6 +89,14 @@ namespace floe::structure
           transition_[i] * Eigen::Vector2d(q_[i], q_rate_[i]) + load_response_[i] * modal_force[i];
         q_[i] = next[0], q_rate_[i] = next[1];
       }
+  }
+
+  void
+  ModalIntegrator::restore(const std::vector<double> &coordinates, const std::vector<double> &rates)
+  {
+    if (coordinates.size() != q_.size() || rates.size() != q_.size())
+      throw std::invalid_argument("a modal state of another number of modes");
+    q_ = coordinates, q_rate_ = rates;
   }
 
   double

@@ -39,6 +39,8 @@ namespace floe::structure
     void advance(const std::vector<double> &modal_force);
 
     std::size_t                 n_modes() const { return q_.size(); }
+    /// Sets q and q' (a checkpoint).
+    void restore(const std::vector<double> &coordinates, const std::vector<double> &rates);
     const std::vector<double>  &coordinates() const { return q_; }
     const std::vector<double>  &rates() const { return q_rate_; }
     double                      kinetic_energy() const; ///< sum q'^2 / 2 [J]

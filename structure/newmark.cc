@@ -1,5 +1,8 @@
 #include "structure/newmark.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace floe::structure
 {
   using namespace dealii;
@@ -82,6 +85,32 @@ namespace floe::structure
     a_ = a_next;
     u_.swap(u_next_);
     f_ = f_next;
+  }
+
+  std::vector<double>
+  NewmarkIntegrator::state() const
+  {
+    std::vector<double> s;
+    for (const FeVector *x : {&u_, &v_, &a_, &f_})
+      s.insert(s.end(), x->begin(), x->end());
+    s.push_back(external_work_);
+    return s;
+  }
+
+  void
+  NewmarkIntegrator::restore(const std::vector<double> &s)
+  {
+    const std::size_t n = u_.size();
+    if (s.size() != 4 * n + 1)
+      throw std::invalid_argument("a Newmark state of " + std::to_string(s.size()) + " values for " +
+                                  std::to_string(n) + " degrees of freedom");
+    auto from = s.begin();
+    for (FeVector *x : {&u_, &v_, &a_, &f_})
+      {
+        std::copy(from, from + n, x->begin());
+        from += n;
+      }
+    external_work_ = *from;
   }
 
   double

@@ -9,6 +9,7 @@
 #include "structure/sparse_cholesky.h"
 
 #include <memory>
+#include <vector>
 
 namespace floe::structure
 {
@@ -29,6 +30,11 @@ namespace floe::structure
     const FeVector &displacement() const { return u_; }
     const FeVector &velocity() const { return v_; }
     double time_step() const { return dt_; }
+
+    /// u, v, a, f and the work so far, one after the other (a checkpoint); restore() takes
+    /// them back (std::invalid_argument for another size).
+    std::vector<double> state() const;
+    void                restore(const std::vector<double> &state);
 
     double kinetic_energy() const; ///< v^T M v / 2 [J]
     double strain_energy() const;  ///< u^T K u / 2 [J]

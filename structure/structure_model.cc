@@ -91,6 +91,14 @@ namespace floe::structure
     return false;
   }
 
+  void
+  Structure::restore(const std::vector<double> &state)
+  {
+    if (state.empty())
+      throw std::invalid_argument("an empty structure state");
+    time_ = state.front();
+  }
+
   namespace
   {
     /// What the elastic and the modal structure share: the FE model on the cone's mesh, its
@@ -185,6 +193,20 @@ namespace floe::structure
         return true;
       }
 
+      std::vector<double> state() const override
+      {
+        require_time_step();
+        std::vector<double> s = integrator_->state();
+        s.insert(s.begin(), time_);
+        return s;
+      }
+      void restore(const std::vector<double> &state) override
+      {
+        require_time_step();
+        Structure::restore(state);
+        integrator_->restore({state.begin() + 1, state.end()});
+      }
+
     private:
       FiniteElementStructure             fe_;
       double                             hht_alpha_;
@@ -267,6 +289,24 @@ namespace floe::structure
           }
         fe_.model.write_vtu(file, u, v);
         return true;
+      }
+
+      /// time, the loads' work, q, q'.
+      std::vector<double> state() const override
+      {
+        std::vector<double> s{time_, external_work_};
+        s.insert(s.end(), integrator_.coordinates().begin(), integrator_.coordinates().end());
+        s.insert(s.end(), integrator_.rates().begin(), integrator_.rates().end());
+        return s;
+      }
+      void restore(const std::vector<double> &state) override
+      {
+        const std::size_t n = integrator_.n_modes();
+        if (state.size() != 2 + 2 * n)
+          throw std::invalid_argument("a modal structure state of another number of modes");
+        Structure::restore(state);
+        external_work_ = state[1];
+        integrator_.restore({state.begin() + 2, state.begin() + 2 + n}, {state.begin() + 2 + n, state.end()});
       }
 
     private:

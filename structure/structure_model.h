@@ -72,6 +72,12 @@ namespace floe::structure
     /// write beyond the surface (rigid).
     virtual bool write_vtu(const std::string &file) const;
 
+    /// Everything that evolves (time, motion, the loads' work), for a checkpoint; restore()
+    /// takes it back into a structure built from the same parameters with the same time step
+    /// (std::invalid_argument when the sizes do not fit).
+    virtual std::vector<double> state() const { return {time_}; }
+    virtual void                restore(const std::vector<double> &state);
+
   protected:
     struct Geometry; ///< the deal.II mesh, mapping and surface
     Structure(StructureMode mode, const StructureParameters &parameters);

@@ -1,0 +1,4 @@
+# End-to-end tests of the floe executable.
+add_test(NAME cases.RestartedRunMatchesTheUninterruptedOne
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
+set_tests_properties(cases.RestartedRunMatchesTheUninterruptedOne PROPERTIES LABELS fast TIMEOUT 600)

@@ -1,0 +1,50 @@
+#!/bin/bash
+# A run killed (SIGTERM) and restarted from its checkpoint ends as the uninterrupted run: the same
+# force and response time series, byte for byte, every row once, and the same summary counts.
+# The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
+# 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
+# structure's state and the coupling window.
+#   restart.sh FLOE SCENE
+set -uo pipefail
+floe=$1
+scene=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "Run/threads=1"
+          --set "Ice/width=0.3" --set "Ice/length=0.2" --set "Structure/mode=elastic"
+          --set "Structure/steps per exchange=3" --set "Run/progress interval=1000")
+
+"$floe" run "$scene" "${settings[@]}" -o "$work/whole" > /dev/null || { echo "the uninterrupted run failed"; exit 1; }
+
+"$floe" run "$scene" "${settings[@]}" -o "$work/killed" > "$work/killed.log" 2>&1 &
+pid=$!
+# Kill it after its first periodic checkpoint (t = 0.01 s, the ice on the cone), mid-run.
+for _ in $(seq 600); do
+  [ -f "$work/killed/checkpoint.bin" ] && break
+  sleep 0.1
+done
+sleep 1
+kill -TERM "$pid"
+wait "$pid"
+status=$?
+if [ "$status" -ne 143 ]; then
+  echo "the run was not interrupted (exit status $status): the test would prove nothing"; cat "$work/killed.log"; exit 1
+fi
+grep -q "interrupted at" "$work/killed.log" || { echo "no interruption message"; exit 1; }
+"$floe" run --restart "$work/killed" > /dev/null || { echo "the restart failed"; exit 1; }
+
+failed=0
+for file in forces.csv response.csv; do
+  if ! cmp -s "$work/whole/$file" "$work/killed/$file"; then
+    echo "$file differs between the uninterrupted and the restarted run"; diff "$work/whole/$file" "$work/killed/$file" | head -5
+    failed=1
+  fi
+done
+for key in particles bonds_broken steps lost_particles; do
+  a=$(grep "\"$key\"" "$work/whole/summary.json"); b=$(grep "\"$key\"" "$work/killed/summary.json")
+  [ "$a" == "$b" ] || { echo "summary $key: $a vs $b"; failed=1; }
+done
+rows=$(($(wc -l < "$work/whole/forces.csv") - 1))
+broken=$(grep '"bonds_broken"' "$work/whole/summary.json")
+echo "forces.csv: $rows rows identical; $broken"
+exit $failed
