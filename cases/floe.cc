@@ -448,6 +448,8 @@ namespace
             simulation.step();
             if (system.time() >= monitors.next_force - 1e-12)
               {
+                if (simulation.structure)
+                  simulation.check_no_particle_inside(scene.structure.model.cone);
                 timed(write_forces);
                 monitors.next_force += scene.run.force_interval;
               }

@@ -5,6 +5,7 @@
 #include "dem/wall/stl_reader.h"
 #include "dem/wall/triangle_mesh_wall.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -309,6 +310,24 @@ namespace floe::cases
   Simulation::wall() const
   {
     return std::get<dem::TriangleMeshWall>(system->walls().front());
+  }
+
+  void
+  Simulation::check_no_particle_inside(const structure::ConeGeometry &cone) const
+  {
+    const dem::ParticleStore &p = system->particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      {
+        const Vec3 &x = p.position[i];
+        if (x.z() < -cone.shaft_depth || x.z() > cone.height_above_waterline)
+          continue;
+        const double from_axis = std::hypot(x.x() - cone.centre.x(), x.y() - cone.centre.y());
+        if (from_axis < cone.radius_at(x.z()) - p.radius[i])
+          throw dem::InstabilityError(
+            "particle " + std::to_string(p.id[i]) + " went through the structure's surface at t = " +
+            std::to_string(system->time()) + " s (its centre is " +
+            std::to_string(cone.radius_at(x.z()) - from_axis) + " m inside); lower 'Run/time step'");
+      }
   }
 
   Simulation

@@ -72,6 +72,11 @@ namespace floe::cases
 
     void step() { loop ? loop->step() : system->step(); }
     const dem::TriangleMeshWall &wall() const;
+
+    /// Throws dem::InstabilityError when a particle's centre lies inside the cone's surface by
+    /// more than its radius (it went through the wall: the contact was too soft for the speed
+    /// or the step too long).
+    void check_no_particle_inside(const structure::ConeGeometry &cone) const;
   };
 
   /// All of a scene.

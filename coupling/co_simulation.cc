@@ -65,6 +65,33 @@ namespace floe::coupling
     start = std::chrono::steady_clock::now();
     structure_.surface_motion(displacement_1_, velocity_1_);
     times_.mapping += since(start);
+    if (++n_exchanges_ % std::max(1u, stability_check_steps / steps_per_exchange_) == 0)
+      check_stability();
+  }
+
+  void
+  CoSimulation::check_stability() const
+  {
+    const auto fail = [&](const std::string &what) {
+      throw dem::InstabilityError("the coupled run became unstable at t = " + std::to_string(system_.time()) +
+                                  " s: " + what + "; lower 'Structure/steps per exchange' (now " +
+                                  std::to_string(steps_per_exchange_) + ") or 'Run/time step'");
+    };
+    for (std::size_t v = 0; v < displacement_1_.size(); ++v)
+      if (!displacement_1_[v].allFinite() || !velocity_1_[v].allFinite())
+        fail("the structure's motion is not finite");
+    // The structure cannot hold more energy than the ice gave it, and the ice's work seen from
+    // the two sides of the interface may differ by the lag of one window, not by its own size.
+    const InterfaceEnergy e = energy();
+    const double held = e.structure_kinetic + e.structure_strain;
+    if (held > 1.001 * e.work_by_ice_structure_side + energy_floor)
+      fail("the structure holds " + std::to_string(held) + " J but was given " +
+           std::to_string(e.work_by_ice_structure_side) + " J (energy growing without input)");
+    const double work = std::max(std::abs(e.work_by_ice_dem_side), std::abs(e.work_by_ice_structure_side));
+    if (std::abs(e.mismatch()) > 0.5 * work + energy_floor)
+      fail("the ice's work on the structure is " + std::to_string(e.work_by_ice_dem_side) +
+           " J seen from the DEM but " + std::to_string(e.work_by_ice_structure_side) +
+           " J seen from the structure");
   }
 
   void
@@ -119,6 +146,7 @@ namespace floe::coupling
     archive.section("coupling", [&] {
       archive.same(steps_per_exchange_, "the DEM steps per exchange");
       archive(step_in_window_);
+      archive(n_exchanges_);
       for (std::vector<dem::Vec3> *v : {&load_sum_, &average_load_, &displacement_0_, &velocity_0_,
                                         &displacement_1_, &velocity_1_})
         archive(*v);

@@ -8,7 +8,10 @@
 // the structure's motion between the window's ends. The work of the ice on the structure is
 // measured on both sides: on the DEM side as the sum of vertex load . vertex velocity dt, on the
 // structure side by its integrator; their difference (the lag of one window) is reported. In
-// rigid mode the loop is the DEM alone: the mesh moves with its own prescribed velocity.
+// rigid mode the loop is the DEM alone: the mesh moves with its own prescribed velocity. About
+// every 256 DEM steps the loop checks that it is stable: finite motion, no more energy in the structure
+// than the ice gave it, and the two sides' work agreeing to the lag; otherwise it stops with
+// dem::InstabilityError saying which bound was crossed and what to change.
 #include "dem/checkpoint.h"
 #include "dem/system.h"
 #include "structure/structure_model.h"
@@ -58,13 +61,18 @@ namespace floe::coupling
     const dem::TriangleMeshWall &wall() const;
 
   private:
+    static constexpr unsigned int stability_check_steps = 256; ///< DEM steps between checks
+    static constexpr double       energy_floor             = 1e-2; ///< [J], below which nothing is judged
+
     dem::TriangleMeshWall &mutable_wall();
     void                   advance_structure();
+    void                   check_stability() const;
 
     dem::System          &system_;
     std::size_t           wall_index_;
     structure::Structure &structure_;
     unsigned int          steps_per_exchange_, step_in_window_ = 0;
+    unsigned long         n_exchanges_ = 0;
     std::vector<dem::Vec3> rest_, positions_, velocities_, load_sum_, average_load_;
     /// The surface motion at the window's start (0) and end (1): displacement and velocity.
     std::vector<dem::Vec3> displacement_0_, velocity_0_, displacement_1_, velocity_1_;

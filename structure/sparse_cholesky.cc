@@ -7,6 +7,11 @@
 
 #include <stdexcept>
 
+// OpenBLAS, where it is the BLAS that CHOLMOD calls, would start its own threads on the cores
+// the DEM's threads use; its triangular solves on this problem's supernodes gain nothing from
+// them. The symbol is weak: with another BLAS it is absent and nothing is called.
+extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+
 namespace floe::structure
 {
   struct SparseCholesky::Factor
@@ -18,6 +23,8 @@ namespace floe::structure
     : factor_(std::make_unique<Factor>())
   {
     dealii::Timer timer;
+    if (openblas_set_num_threads)
+      openblas_set_num_threads(1);
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(matrix.n_nonzero_elements());
     for (auto entry = matrix.begin(); entry != matrix.end(); ++entry)

@@ -140,3 +140,24 @@ TEST(CoSimulation, ModalConeKeepsTheInterfaceEnergy)
   EXPECT_NEAR(e.structure_kinetic + e.structure_strain, e.work_by_ice_structure_side,
               1e-9 * e.work_by_ice_structure_side);
 }
+
+TEST(CoSimulation, UnstableCouplingStopsWithTheBoundCrossed)
+{
+  // A cone a hundred times lighter than its sphere's contact can hold steady over a window of
+  // 40 steps: the lagged load pumps energy into it, and the loop says so.
+  structure::StructureParameters p = soft_cone(structure::StructureMode::elastic, 1.0e9);
+  p.material.density = 10.0;
+  try
+    {
+      const Impact impact = throw_sphere(p, 40);
+      FAIL() << "the unstable run was not stopped: sphere lost " << impact.kinetic_loss << " J, work "
+             << impact.energy.work_by_ice_dem_side << " / " << impact.energy.work_by_ice_structure_side
+             << " J, structure holds " << impact.energy.structure_kinetic + impact.energy.structure_strain;
+    }
+  catch (const dem::InstabilityError &e)
+    {
+      const std::string message = e.what();
+      std::printf("%s\n", message.c_str());
+      EXPECT_NE(message.find("steps per exchange"), std::string::npos);
+    }
+}
