@@ -8,7 +8,9 @@
 #include "structure/structure_model.h"
 #include "tube.h"
 
+#include <deal.II/base/function.h>
 #include <deal.II/fe/mapping_q.h>
+#include <deal.II/numerics/vector_tools.h>
 
 #include <gtest/gtest.h>
 
@@ -130,19 +132,25 @@ TEST(Newmark, FreeDecayRecoversTheRayleighDampingRatio)
   EXPECT_NEAR(measured, zeta, 0.03 * zeta);
 }
 
-TEST(ModalModel, MatchesTheFullModelUnderALowFrequencyLoad)
+TEST(ModalModel, MatchesTheFullModelUnderALowFrequencyLoadAndConvergesWithTheModes)
 {
   StructureParameters p; // the study's cone in steel, clamped at the foundation
-  p.n_modes = 12;
+  p.n_modes = 2;
   p.mode    = StructureMode::elastic;
   const double dt = 5e-5;
   auto full = Structure::make(p);
   full->set_time_step(dt);
-  p.mode = StructureMode::modal;
-  auto modal = Structure::make(p);
-  modal->set_time_step(dt);
   const double f1 = full->natural_frequencies()[0];
-  ASSERT_NEAR(modal->natural_frequencies()[0], f1, 1e-9 * f1);
+  std::vector<std::unique_ptr<Structure>> modal;
+  const std::vector<unsigned int> kept{2, 6, 12};
+  for (const unsigned int n : kept)
+    {
+      p.mode    = StructureMode::modal;
+      p.n_modes = n;
+      modal.push_back(Structure::make(p));
+      modal.back()->set_time_step(dt);
+      ASSERT_NEAR(modal.back()->natural_frequencies()[0], f1, 1e-9 * f1);
+    }
 
   // A load on the ice side of the waterline ring, rising smoothly at a tenth of f1.
   const auto &x = full->surface_vertices();
@@ -153,26 +161,88 @@ TEST(ModalModel, MatchesTheFullModelUnderALowFrequencyLoad)
   const double period = 10.0 / f1;
   const int n_steps = static_cast<int>(period / dt);
   std::vector<Eigen::Vector3d> loads(x.size(), Eigen::Vector3d::Zero()), d_full, d_modal, v;
-  double worst = 0.0, largest = 0.0;
+  // The loaded vertices' mean displacement along the load: the displacement conjugate to the load,
+  // which every added mode increases (quasi-statically).
+  const auto mean_x = [&](const std::vector<Eigen::Vector3d> &d) {
+    double sum = 0.0;
+    for (const std::size_t k : loaded)
+      sum += d[k].x() / loaded.size();
+    return sum;
+  };
+  // The truncation shows in the quasi-static peak (the full model's own time error, a phase,
+  // dominates the instantaneous difference): compare the largest displacements.
+  std::vector<double> peak(kept.size(), 0.0);
+  double largest = 0.0;
   for (int step = 1; step <= n_steps; ++step)
     {
       const double force = 500.0 * 0.5 * (1.0 - std::cos(2.0 * M_PI * step * dt / period));
       for (const std::size_t k : loaded)
         loads[k] = Eigen::Vector3d(force / loaded.size(), 0.0, 0.0);
       full->advance(loads);
-      modal->advance(loads);
       full->surface_motion(d_full, v);
-      modal->surface_motion(d_modal, v);
-      const double a = d_full[loaded.front()].x(), b = d_modal[loaded.front()].x();
-      worst = std::max(worst, std::abs(a - b)), largest = std::max(largest, std::abs(a));
+      largest = std::max(largest, mean_x(d_full));
+      for (std::size_t m = 0; m < kept.size(); ++m)
+        {
+          modal[m]->advance(loads);
+          modal[m]->surface_motion(d_modal, v);
+          peak[m] = std::max(peak[m], mean_x(d_modal));
+        }
     }
-  std::printf("waterline displacement: largest %.4g m; modal model (%u modes) differs by at most "
-              "%.2f %% of it\n", largest, p.n_modes, 100.0 * worst / largest);
-  EXPECT_LT(worst, 0.05 * largest);
+  std::vector<double> error;
+  for (std::size_t m = 0; m < kept.size(); ++m)
+    {
+      error.push_back(std::abs(peak[m] / largest - 1.0));
+      std::printf("peak waterline displacement (loaded half ring): full model %.5g m; modal model with %2u modes "
+                  "%.5g m (%+.2f %%)\n", largest, kept[m], peak[m], 100.0 * (peak[m] / largest - 1.0));
+    }
+  EXPECT_LT(error[1], error[0]);
+  EXPECT_LT(error[2], error[1]);
+  EXPECT_LT(error[2], 0.05);
   // Undamped: the loads' work is the structure's energy, in both models.
-  for (const auto *s : {full.get(), modal.get()})
+  for (const Structure *s : {full.get(), modal.back().get()})
     {
       const StructureEnergy e = s->energy();
       EXPECT_NEAR(e.kinetic + e.strain, e.external_work, 1e-6 * e.external_work);
     }
+}
+
+TEST(Supports, SpringsAtTheFoundationTendToTheClampAsTheyStiffen)
+{
+  StructureParameters p;
+  p.mode    = StructureMode::elastic;
+  p.n_modes = 2;
+  const double clamped = Structure::make(p)->natural_frequencies()[0];
+  double previous = 0.0;
+  for (const double stiffness : {1e11, 1e13, 1e15})
+    {
+      p.foundation_stiffness = stiffness;
+      const double f = Structure::make(p)->natural_frequencies()[0];
+      std::printf("foundation springs %.0e Pa/m: f1 = %.2f Hz (clamped %.2f Hz)\n", stiffness, f, clamped);
+      EXPECT_GT(f, previous);
+      EXPECT_LT(f, clamped * (1.0 + 1e-6));
+      previous = f;
+    }
+  EXPECT_NEAR(previous, clamped, 0.01 * clamped);
+}
+
+TEST(Supports, TopMassIsCarriedByTheMassMatrix)
+{
+  // A free cone: u^T M u for a unit rigid translation is its whole mass, the top mass included.
+  StructureParameters p;
+  Triangulation<3> triangulation;
+  make_shell_mesh(cone_shell(p), triangulation);
+  const MappingQ<3> mapping(2);
+  Supports supports;
+  supports.mass_boundary = boundary::top;
+  supports.lumped_mass   = 50.0;
+  const ElasticModel with_mass(triangulation, mapping, 2, p.material, supports);
+  const ElasticModel without(triangulation, mapping, 2, p.material, Supports{});
+  for (const ElasticModel *model : {&with_mass, &without})
+    {
+      FeVector translation = model->make_vector();
+      VectorTools::interpolate(mapping, model->dof_handler(),
+                               Functions::ConstantFunction<3>(std::vector<double>{0.0, 1.0, 0.0}), translation);
+      EXPECT_NEAR(quadratic_form(model->mass_matrix(), translation), model->total_mass(), 1e-9 * model->total_mass());
+    }
+  EXPECT_NEAR(with_mass.total_mass() - without.total_mass(), 50.0, 1e-9);
 }
