@@ -117,7 +117,8 @@ namespace floe::dem
       }
     n_bonds_initial_ = bonds_.size();
 
-    limits_ = compute_time_step_limits(particles_, materials_, &bonds_, parameters_.max_impact_speed);
+    limits_ = compute_time_step_limits(particles_, materials_, &bonds_, walls_,
+                                       parameters_.max_impact_speed);
     dt_ = parameters_.time_step > 0.0 ? parameters_.time_step : limits_.recommended();
     limits_.check(dt_);
 

@@ -1,5 +1,6 @@
 #include "dem/time_step.h"
 
+#include "dem/bond/bond_frequency.h"
 #include "dem/input_error.h"
 
 #include <algorithm>
@@ -26,39 +27,39 @@ namespace floe::dem
                              0.2);
     }
 
-    /// An upper bound of the highest angular frequency of the bonded lattice [rad/s]. For each
-    /// particle, Gershgorin's theorem bounds the eigenvalues of M^-1 K by twice the sum of the
-    /// stiffnesses acting on it: translation 2 sum max(kn A, ks A) / m; rotation
-    /// 2 sum (max(kn I, ks J) + ks A l^2) / I_p, with l the arm from centre to bond centre.
+    /// The shortest Hertz contact time of particle @p i: against a particle of its own kind
+    /// (m* = m/2, R* = R/2) and against each wall (m* = m, R* = R, dem/wall/wall_contact.h),
+    /// with the effective modulus of each pair.
     double
-    bond_frequency_bound(const ParticleStore &p, const BondStore &bonds)
+    shortest_hertz_time(const ParticleStore &p, const std::size_t i, const MaterialTable &materials,
+                        const std::vector<Wall> &walls, const double speed)
     {
-      std::vector<double> translational(p.size(), 0.0), rotational(p.size(), 0.0);
-      for (std::size_t b = 0; b < bonds.size(); ++b)
+      const unsigned int m = p.material[i];
+      double shortest = hertz_time(0.5 * p.mass[i], 0.5 * p.radius[i],
+                                   materials.pair(m, m).effective_youngs_modulus, speed);
+      for (const Wall &wall : walls)
         {
-          // kn A, ks A stored; kn I = kn A Rb^2 / 4, ks J = ks A Rb^2 / 2.
-          const double rb_squared = bonds.radius[b] * bonds.radius[b];
-          const double axial  = std::max(bonds.axial_stiffness[b], bonds.shear_stiffness[b]);
-          const double moment = std::max(0.25 * bonds.axial_stiffness[b] * rb_squared,
-                                         0.5 * bonds.shear_stiffness[b] * rb_squared);
-          for (const std::uint32_t i : {bonds.first[b], bonds.second[b]})
-            {
-              const double arm = p.radius[i];
-              translational[i] += axial;
-              rotational[i] += moment + bonds.shear_stiffness[b] * arm * arm;
-            }
+          const double modulus = std::visit(
+            [m](const auto &w) { return w.coefficients().at(m).effective_youngs_modulus; }, wall);
+          shortest = std::min(shortest, hertz_time(p.mass[i], p.radius[i], modulus, speed));
         }
-      double omega_squared = 0.0;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        omega_squared = std::max({omega_squared, 2.0 * translational[i] * p.inverse_mass[i],
-                                  2.0 * rotational[i] * p.inverse_inertia[i]});
-      return std::sqrt(omega_squared);
+      return shortest;
+    }
+
+    /// omega_max of the intact bonds [rad/s]: the Lanczos estimate with its safety factor, never
+    /// above the rigorous bound.
+    double
+    bond_frequency(const ParticleStore &p, const BondStore &bonds)
+    {
+      return std::min(bond_frequency_safety * estimate_bond_frequency(p, bonds),
+                      bond_frequency_bound(p, bonds));
     }
   } // namespace
 
   TimeStepLimits
   compute_time_step_limits(const ParticleStore &p, const MaterialTable &materials,
-                           const BondStore *bonds, const double max_impact_speed)
+                           const BondStore *bonds, const std::vector<Wall> &walls,
+                           const double max_impact_speed)
   {
     require_positive("max_impact_speed", max_impact_speed, "m/s");
     TimeStepLimits limits;
@@ -66,13 +67,11 @@ namespace floe::dem
       {
         const Material &m = materials.material(p.material[i]);
         limits.rayleigh   = std::min(limits.rayleigh, rayleigh_time(p.radius[i], m));
-        // Two equal particles of this kind: m* = m/2, R* = R/2.
-        const double modulus = materials.pair(p.material[i], p.material[i]).effective_youngs_modulus;
-        limits.hertz = std::min(limits.hertz, hertz_time(0.5 * p.mass[i], 0.5 * p.radius[i],
-                                                         modulus, max_impact_speed));
+        limits.hertz =
+          std::min(limits.hertz, shortest_hertz_time(p, i, materials, walls, max_impact_speed));
       }
-    if (bonds && bonds->size() > 0)
-      limits.bond = 2.0 / bond_frequency_bound(p, *bonds);
+    if (bonds && bonds->n_intact() > 0)
+      limits.bond = 2.0 / bond_frequency(p, *bonds);
 
     const std::pair<double, const char *> candidates[] = {
       {rayleigh_fraction * limits.rayleigh, "Rayleigh (0.2 dt_R)"},

@@ -4,6 +4,7 @@
 #include "dem/bond/parallel_bond.h"
 #include "dem/material.h"
 #include "dem/particles.h"
+#include "dem/wall/wall.h"
 
 #include <string>
 
@@ -11,20 +12,27 @@ namespace floe::dem
 {
   /// Fractions of each limit that the bound allows. The Rayleigh fraction is the study's rule
   /// (dt <= 0.2 dt_R); the Hertz fraction is LIGGGHTS's check (10 % of the contact time); the
-  /// bond limit is the linear stability limit 2 / omega_max of velocity Verlet, with omega_max
-  /// bounded from above per particle (see bond_frequency_bound()), so a fraction of 1 is already
-  /// safe, and 0.5 leaves room for the damping and the contact stiffness acting with it.
+  /// bond limit is the linear stability limit 2 / omega_max of velocity Verlet
+  /// (dem/bond/bond_frequency.h), so a fraction of 1 is the edge of stability of the undamped
+  /// lattice, and 0.5 leaves room for the damping and the contact stiffness acting with it.
   constexpr double rayleigh_fraction    = 0.2;
   constexpr double hertz_fraction       = 0.1;
   constexpr double bond_fraction        = 0.5;
+  /// omega_max is the Lanczos estimate times this factor [-] (it approaches the true value from
+  /// below, within 1 % when it stops), capped by the rigorous bond-by-bond bound.
+  constexpr double bond_frequency_safety = 1.05;
   /// The default step is this fraction of the bound.
   constexpr double default_step_fraction = 0.8;
 
   struct TimeStepLimits
   {
     double rayleigh = HUGE_VAL; ///< dt_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), smallest [s]
-    double hertz    = HUGE_VAL; ///< t_H = 2.87 (m*^2 / (R* Y*^2 v_max))^0.2, smallest [s]
-    double bond     = HUGE_VAL; ///< 2 / omega_max of the bonded lattice [s]; infinite without bonds
+    /// t_H = 2.87 (m*^2 / (R* Y*^2 v_max))^0.2, smallest over the particle–particle pairs of a
+    /// kind (m* = m/2, R* = R/2) and the particle–wall pairs (m* = m, R* = R) [s]
+    double hertz    = HUGE_VAL;
+    /// 2 / omega_max of the bonded lattice, omega_max 1.05 x the Lanczos estimate and at most the
+    /// bond-by-bond bound (dem/bond/bond_frequency.h) [s]; infinite without intact bonds
+    double bond     = HUGE_VAL;
     double bound    = HUGE_VAL; ///< the largest step allowed [s]
     std::string binding;        ///< which limit sets the bound
 
@@ -35,9 +43,10 @@ namespace floe::dem
     void check(double dt) const;
   };
 
-  /// Computes every limit for the particles, their materials and (optionally, may be null) their
-  /// bonds; @p max_impact_speed [m/s] is the largest relative speed expected in a contact.
+  /// Computes every limit for the particles, their materials, (optionally, may be null) their
+  /// bonds and the walls, prepared (their coefficients against the particle materials set);
+  /// @p max_impact_speed [m/s] is the largest relative speed expected in a contact.
   TimeStepLimits compute_time_step_limits(const ParticleStore &particles,
                                           const MaterialTable &materials, const BondStore *bonds,
-                                          double max_impact_speed);
+                                          const std::vector<Wall> &walls, double max_impact_speed);
 } // namespace floe::dem

@@ -39,6 +39,8 @@ namespace floe::dem
 
     /// Coefficients of each particle material against this wall; once, before add_forces().
     void prepare(const MaterialTable &materials);
+    /// The coefficients of each particle material against this wall, from prepare().
+    const std::vector<HertzMindlinCoefficients> &coefficients() const { return coefficients_; }
 
     /// Candidates: the particles whose surface is within @p skin [m] of the plane. Keeps the
     /// tangential history of those that remain, mapped through @p old_to_new (old slot -> new

@@ -68,6 +68,8 @@ namespace floe::dem
 
     /// Coefficients of each particle material against this wall; once, before add_forces().
     void prepare(const MaterialTable &materials);
+    /// The coefficients of each particle material against this wall, from prepare().
+    const std::vector<HertzMindlinCoefficients> &coefficients() const { return coefficients_; }
 
     /// Candidates: for every particle, the triangles within R + @p skin [m] of its centre (found
     /// through a uniform grid over the triangles). Keeps the contacts (with their tangential

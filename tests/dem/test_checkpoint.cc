@@ -60,7 +60,8 @@ namespace
                        (2 * k + 1) * radius),
                   radius, density, 0, Vec3(speed, 0.2 * speed, 0.0));
     SystemParameters parameters;
-    parameters.skin = 0.02 * radius;
+    parameters.skin      = 0.02 * radius;
+    parameters.time_step = 6.0e-6; // [s]; the step numbers above are counted in this step
     System system(std::move(p), MaterialTable({ice}, interaction), parameters);
     ParallelBondParameters bonds;
     bonds.tensile_strength = bonds.shear_strength = 2.0e4;
