@@ -1,10 +1,2 @@
-# Every tests/coupling/test_*.cc is one test executable against floe_coupling, with MPI started.
-file(GLOB FLOE_COUPLING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
-foreach(source ${FLOE_COUPLING_TESTS})
-  get_filename_component(name ${source} NAME_WE)
-  set(label fast)
-  if(name MATCHES "^test_long_")
-    set(label long)
-  endif()
-  floe_test(coupling_${name} MPI_MAIN SOURCES ${source} LIBS floe_coupling LABEL ${label})
-endforeach()
+# The coupling's tests, against floe_coupling, with MPI started (Trilinos).
+floe_test_folder(coupling MPI_MAIN LIBS floe_coupling)

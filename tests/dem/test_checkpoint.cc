@@ -4,6 +4,8 @@
 #include "dem/input_error.h"
 #include "dem/system.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -31,13 +33,7 @@ namespace
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i)
         p.vertices.emplace_back(x, i * h - 0.05, j * h - 0.05);
-    const auto v = [n](const int i, const int j) { return std::uint32_t(j * (n + 1) + i); };
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        {
-          p.triangles.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
-          p.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
-        }
+    p.triangles = test_helpers::grid_triangles(n);
     p.material    = steel;
     p.interaction = interaction;
     return p;

@@ -2,11 +2,14 @@
 // against the closed forms of oracles.md, Contact, and against Newton's third law.
 #include "dem/wall/plane_wall.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 using namespace floe::dem;
+using floe::dem::test_helpers::clear_forces;
 
 namespace
 {
@@ -43,13 +46,6 @@ namespace
     PlaneWall wall(p);
     wall.prepare(MaterialTable({ice}, interaction));
     return wall;
-  }
-
-  void
-  clear_forces(ParticleStore &particles)
-  {
-    for (std::size_t i = 0; i < particles.size(); ++i)
-      particles.force[i] = particles.torque[i] = Vec3::Zero();
   }
 } // namespace
 

@@ -6,6 +6,7 @@
 // by brute force), Newton's third law per triangle, and the motion of the mesh.
 #include "dem/wall/plane_wall.h"
 #include "dem/wall/triangle_mesh_wall.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 #include <omp.h>
 
 using namespace floe::dem;
+using floe::dem::test_helpers::clear_forces;
 
 namespace
 {
@@ -51,13 +53,7 @@ namespace
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i)
         p.vertices.emplace_back(i * spacing, j * spacing, 0.0);
-    const auto v = [n](const int i, const int j) { return std::uint32_t(j * (n + 1) + i); };
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-        {
-          p.triangles.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
-          p.triangles.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
-        }
+    p.triangles = test_helpers::grid_triangles(n);
     p.material    = steel;
     p.interaction = interaction;
     p.velocity    = velocity;
@@ -84,13 +80,6 @@ namespace
     PlaneWall plane(p);
     plane.prepare(MaterialTable({ice}, interaction));
     return plane;
-  }
-
-  void
-  clear_forces(ParticleStore &particles)
-  {
-    for (std::size_t i = 0; i < particles.size(); ++i)
-      particles.force[i] = particles.torque[i] = Vec3::Zero();
   }
 
   /// The same particles on the flat mesh and on the analytic plane, stepped side by side.

@@ -1,10 +1,2 @@
-# Every tests/structure/test_*.cc is one test executable against floe_structure, with MPI started.
-file(GLOB FLOE_STRUCTURE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cc)
-foreach(source ${FLOE_STRUCTURE_TESTS})
-  get_filename_component(name ${source} NAME_WE)
-  set(label fast)
-  if(name MATCHES "^test_long_")
-    set(label long)
-  endif()
-  floe_test(structure_${name} MPI_MAIN SOURCES ${source} LIBS floe_structure LABEL ${label})
-endforeach()
+# The structure's tests, against floe_structure, with MPI started (Trilinos).
+floe_test_folder(structure MPI_MAIN LIBS floe_structure)
