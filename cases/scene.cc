@@ -152,7 +152,8 @@ namespace floe::cases
     prm.declare_entry("neck depth", number(d.cone.neck_depth), Double(0), "below the waterline, where the shaft starts [m]");
     prm.declare_entry("height above waterline", number(d.cone.height_above_waterline), Double(0), "top of the cone [m]");
     prm.declare_entry("shaft depth", number(d.cone.shaft_depth), Double(0), "the foundation, below the waterline [m]");
-    prm.declare_entry("wall thickness", number(d.wall_thickness), Double(0), "normal to the wall [m]");
+    prm.declare_entry("solid", "false", Bool(), "a solid cone and shaft instead of a thin wall (cells around: a multiple of 4)");
+    prm.declare_entry("wall thickness", number(d.wall_thickness), Double(0), "normal to the wall [m]; unused when solid");
     prm.declare_entry("cells around", std::to_string(d.cells_around), Integer(6, 4096), "finite elements round the axis");
     prm.declare_entry("cells through thickness", std::to_string(d.cells_through_thickness), Integer(1, 16), "");
     prm.declare_entry("cell length", number(d.cell_length), Double(0), "target element length along the wall [m]");
@@ -186,6 +187,7 @@ namespace floe::cases
     m.cone.neck_depth              = prm.get_double("neck depth");
     m.cone.height_above_waterline  = prm.get_double("height above waterline");
     m.cone.shaft_depth             = prm.get_double("shaft depth");
+    m.solid                        = prm.get_bool("solid");
     m.wall_thickness               = prm.get_double("wall thickness");
     m.cells_around                 = prm.get_integer("cells around");
     m.cells_through_thickness      = prm.get_integer("cells through thickness");

@@ -1,11 +1,15 @@
 #pragma once
-// The hexahedral mesh of a thin-walled axisymmetric shell: the cone on its shaft, or a plain
-// tube for the tests. The wall follows an outer profile (radius, height) from the foundation up;
-// the inner surface lies a wall thickness inside it, mitred at the profile's corners (the neck),
-// so each segment of the profile is a layer of cells of its own. A cylindrical manifold round
-// the axis is attached to every cell, face and edge: in cylindrical coordinates the cone's and
-// the shaft's surfaces are straight lines, so refinement and the higher-order mapping stay on the
-// true surfaces.
+// The hexahedral mesh of an axisymmetric body, thin-walled or solid: the cone on its shaft, or a
+// plain tube or rod for the tests. The body follows an outer profile (radius, height) from the
+// foundation up, each segment of the profile a layer of cells of its own.
+// - Thin-walled: the inner surface lies a wall thickness inside the outer one, mitred at the
+//   profile's corners (the neck). A cylindrical manifold round the axis is attached to every
+//   cell, face and edge: in cylindrical coordinates the cone's and the shaft's surfaces are
+//   straight lines, so refinement and the higher-order mapping stay on the true surfaces.
+// - Solid: every horizontal section is a disk meshed as an O-grid, a square core of (n/4)^2 cells
+//   and a ring of n cells round it (cells_through of them from the square to the surface); the
+//   outer surface carries the cylindrical manifold, the interior is flat (the higher-order
+//   mapping blends the curved faces into the cells).
 #include <deal.II/base/point.h>
 #include <deal.II/base/types.h>
 #include <deal.II/grid/tria.h>
@@ -31,13 +35,15 @@ namespace floe::structure
     /// Outer surface (radius, height) [m], from the foundation upwards; at least two points.
     std::vector<dealii::Point<2>> outer_profile;
     std::vector<unsigned int>     cells_along;   ///< per segment of the profile
-    double                        thickness;     ///< normal to the wall [m]
-    unsigned int                  cells_around;
-    unsigned int                  cells_through; ///< through the thickness
+    double                        thickness;     ///< normal to the wall [m]; unused when solid
+    unsigned int                  cells_around;  ///< a multiple of 4 when solid
+    unsigned int                  cells_through; ///< through the thickness (solid: the ring)
+    bool                          solid = false;
     double                        centre_x = 0.0, centre_y = 0.0;
   };
 
-  /// Fills @p triangulation (empty) with the shell, boundary ids and manifold 0 (cylindrical).
+  /// Fills @p triangulation (empty) with the body, its boundary ids (no `inner` when solid) and
+  /// manifold 0 (cylindrical: every cell of a shell; the outer surface of a solid).
   void make_shell_mesh(const ShellDescription &shell, dealii::Triangulation<3> &triangulation);
 
   /// The cone and shaft of the scene (profile from the foundation through the neck and the

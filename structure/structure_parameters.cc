@@ -3,6 +3,7 @@
 #include "dem/input_error.h"
 
 #include <cmath>
+#include <string>
 
 namespace floe::structure
 {
@@ -77,9 +78,13 @@ namespace floe::structure
   {
     cone.check();
     const double neck_radius = 0.5 * cone.neck_diameter();
-    require_in_range(section + "/wall thickness", wall_thickness,
-                     "m (thinner than the shaft's radius)", 0.0, Bound::open, neck_radius, Bound::open);
+    if (!solid)
+      require_in_range(section + "/wall thickness", wall_thickness,
+                       "m (thinner than the shaft's radius)", 0.0, Bound::open, neck_radius, Bound::open);
     require_in_range(section + "/cells around", cells_around, "", 6, Bound::closed, 4096, Bound::closed);
+    if (solid && cells_around % 4 != 0)
+      throw dem::InputError("parameter '" + section + "/cells around' = " + std::to_string(cells_around) +
+                            " must be a multiple of 4 for a solid cone (the core of each section is a square)");
     require_in_range(section + "/cells through thickness", cells_through_thickness, "", 1,
                      Bound::closed, 16, Bound::closed);
     require_in_range(section + "/fe degree", fe_degree, "", 1, Bound::closed, 4, Bound::closed);
@@ -88,10 +93,11 @@ namespace floe::structure
     // A cell must not be much longer than the shortest segment of the profile it meshes, nor so
     // short that the wall's cells become needles.
     const double shortest_segment = std::min(cone.neck_depth, cone.shaft_depth - cone.neck_depth);
+    const double wall = solid ? neck_radius : wall_thickness;
     require_in_range(section + "/cell length", cell_length, "m (at most the shaft or neck length)",
-                     0.05 * wall_thickness, Bound::closed, shortest_segment, Bound::closed);
+                     0.05 * wall, Bound::closed, shortest_segment, Bound::closed);
     const double circumferential = 2.0 * M_PI * neck_radius / cells_around;
-    require_in_range(section + "/cells around", circumferential / wall_thickness,
+    require_in_range(section + "/cells around", circumferential / wall,
                      "(cell width round the neck / wall thickness: the mesh is too coarse to "
                      "represent the wall; raise cells_around)",
                      0.0, Bound::open, 50.0, Bound::closed);

@@ -55,9 +55,10 @@ namespace floe::structure
   {
     StructureMode mode = StructureMode::rigid;
     ConeGeometry  cone;
-    double        wall_thickness          = 0.01; ///< normal to the wall [m]
-    unsigned int  cells_around            = 16;   ///< finite elements round the axis
-    unsigned int  cells_through_thickness = 1;
+    bool          solid                   = false; ///< a solid body instead of a thin wall
+    double        wall_thickness          = 0.01; ///< normal to the wall [m]; unused when solid
+    unsigned int  cells_around            = 16;   ///< finite elements round the axis (solid: a multiple of 4)
+    unsigned int  cells_through_thickness = 1;    ///< solid: cells from the core square to the surface
     double        cell_length             = 0.05; ///< target element length along the wall [m]
     unsigned int  fe_degree               = 2;    ///< Q_p elements (Q2: thin walls do not lock)
     /// DEM triangles: each wetted FE face is cut into s x s quadrilaterals of two triangles.

@@ -246,3 +246,28 @@ TEST(Supports, TopMassIsCarriedByTheMassMatrix)
     }
   EXPECT_NEAR(with_mass.total_mass() - without.total_mass(), 50.0, 1e-9);
 }
+
+TEST(Modes, ClampedSolidRodBendsAtTheClosedFormFrequency)
+{
+  // A solid steel rod, radius 0.05 m, 2 m long: f_1 with I = pi r^4 / 4, A = pi r^2.
+  ShellDescription rod;
+  rod.outer_profile = {Point<2>(0.05, 0.0), Point<2>(0.05, 2.0)};
+  rod.cells_along   = {16};
+  rod.thickness     = 0.0;
+  rod.cells_around  = 8;
+  rod.cells_through = 1;
+  rod.solid         = true;
+  Triangulation<3> triangulation;
+  make_shell_mesh(rod, triangulation);
+  const MappingQ<3> mapping(2);
+  Supports supports;
+  supports.clamped = boundary::foundation;
+  const ElasticMaterial steel{2.0e11, 0.3, 7850.0};
+  const ElasticModel model(triangulation, mapping, 2, steel, supports);
+  const double f = compute_modes(model, 2).frequencies_hz()[0];
+  const double r = 0.05, closed_form = 1.8751 * 1.8751 / (2.0 * M_PI) *
+                                       std::sqrt(steel.youngs_modulus * (M_PI * std::pow(r, 4) / 4.0) /
+                                                 (steel.density * M_PI * r * r * std::pow(2.0, 4)));
+  std::printf("solid rod: f1 = %.4f Hz, Euler-Bernoulli %.4f Hz (%+.2f %%)\n", f, closed_form, 100.0 * (f / closed_form - 1.0));
+  EXPECT_NEAR(f, closed_form, 0.01 * closed_form);
+}

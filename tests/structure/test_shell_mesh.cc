@@ -143,3 +143,32 @@ TEST(StructureParameters, ImpossibleGeometryIsRefusedByName)
   p.wall_thickness = 0.001; // 100 mm wide cells on a 1 mm wall
   EXPECT_NE(message(p).find("cells around"), std::string::npos);
 }
+
+TEST(ShellMesh, SolidConeFillsTheSolidOfRevolution)
+{
+  StructureParameters p = study_cone();
+  p.solid                   = true;
+  p.cells_through_thickness = 2;
+  MeshedCone cone(p);
+  // Frusta: pi h (r1^2 + r1 r2 + r2^2) / 3 for the shaft, the cone below and above the waterline.
+  const ConeGeometry &g = p.cone;
+  const auto frustum = [](double h, double r1, double r2) { return M_PI * h * (r1 * r1 + r1 * r2 + r2 * r2) / 3.0; };
+  const double volume = frustum(g.shaft_depth - g.neck_depth, g.radius_at(-g.shaft_depth), g.radius_at(-g.neck_depth)) +
+                        frustum(g.neck_depth, g.radius_at(-g.neck_depth), g.radius_at(0.0)) +
+                        frustum(g.height_above_waterline, g.radius_at(0.0), g.radius_at(g.height_above_waterline));
+  EXPECT_NEAR(dealii::GridTools::volume(cone.triangulation, cone.mapping), volume, 1e-4 * volume);
+  std::map<dealii::types::boundary_id, unsigned int> faces;
+  for (const auto &cell : cone.triangulation.active_cell_iterators())
+    for (const auto &face : cell->face_iterators())
+      if (face->at_boundary())
+        ++faces[face->boundary_id()];
+  EXPECT_EQ(faces.count(boundary::inner), 0u);
+  const unsigned int per_section = (p.cells_around / 4) * (p.cells_around / 4) + p.cells_around * 2;
+  EXPECT_EQ(faces[boundary::foundation], per_section);
+  EXPECT_EQ(faces[boundary::top], per_section);
+  EXPECT_EQ(faces[boundary::wetted], p.cells_around * 15);
+  // The surface the DEM sees is the same cone as the thin-walled one's.
+  p.solid = false;
+  MeshedCone shell(p);
+  EXPECT_EQ(cone.surface.triangles.size(), shell.surface.triangles.size());
+}
