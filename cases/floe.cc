@@ -14,7 +14,8 @@
 // (the force and moment on the structure against time), particles.pvd and surface.pvd (VTK
 // series for ParaView: the ice with its bonds, the loaded surface with force per triangle),
 // and summary.json; where the structure is elastic or modal also response.csv (motion at the
-// waterline and the top, energies) and structure.pvd (the deformed FE model with its stress). An input error stops before anything is written; an
+// waterline and the top, energies), structure.pvd (the deformed FE model with its stress) and
+// modes.vtu (the natural mode shapes). An input error stops before anything is written; an
 // unstable run stops with a message and keeps what it had written.
 #include "cases/scene.h"
 #include "dem/input_error.h"
@@ -375,6 +376,7 @@ namespace
                           monitors.response_rows);
         structure_frames = std::make_unique<StructureFrames>(folder);
         structure_frames->frames() = frames.structure;
+        flexible->write_modes((folder / "modes.vtu").string());
         // The probes: the ice side of the waterline and of the top ring.
         const structure::ConeGeometry &cone = scene.structure.model.cone;
         const Vec3 axis(cone.centre.x(), cone.centre.y(), 0.0);

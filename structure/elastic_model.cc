@@ -13,6 +13,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 namespace floe::structure
@@ -250,6 +251,25 @@ namespace floe::structure
                              DataOut<3>::type_dof_data, vector);
     const VonMisesStress von_mises(material_);
     data_out.add_data_vector(displacement, von_mises);
+    data_out.build_patches(mapping_, fe_.degree, DataOut<3>::curved_inner_cells);
+    std::ofstream out(file);
+    data_out.write_vtu(out);
+  }
+
+  void
+  ElasticModel::write_modes(const std::string &file, const std::vector<FeVector> &shapes,
+                            const std::vector<double> &frequencies_hz) const
+  {
+    DataOut<3> data_out;
+    data_out.attach_dof_handler(dof_handler_);
+    const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector(
+      3, DataComponentInterpretation::component_is_part_of_vector);
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+      {
+        char name[64];
+        std::snprintf(name, sizeof(name), "mode_%zu_%.4gHz", k + 1, frequencies_hz[k]);
+        data_out.add_data_vector(shapes[k], std::vector<std::string>(3, name), DataOut<3>::type_dof_data, vector);
+      }
     data_out.build_patches(mapping_, fe_.degree, DataOut<3>::curved_inner_cells);
     std::ofstream out(file);
     data_out.write_vtu(out);

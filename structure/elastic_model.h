@@ -85,6 +85,11 @@ namespace floe::structure
     /// curved cells.
     void write_vtu(const std::string &file, const FeVector &displacement, const FeVector &velocity) const;
 
+    /// Writes @p file (.vtu) with one vector field per mode shape, mode_1_<f>Hz, ... (unit
+    /// modal mass), for ParaView's Warp By Vector.
+    void write_modes(const std::string &file, const std::vector<FeVector> &shapes,
+                     const std::vector<double> &frequencies_hz) const;
+
   private:
     void assemble(const Supports &supports);
 

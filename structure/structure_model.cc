@@ -91,6 +91,12 @@ namespace floe::structure
     return false;
   }
 
+  bool
+  Structure::write_modes(const std::string &) const
+  {
+    return false;
+  }
+
   void
   Structure::restore(const std::vector<double> &state)
   {
@@ -129,6 +135,11 @@ namespace floe::structure
         s.mass_boundary = boundary::top;
         s.lumped_mass   = p.top_mass;
         return s;
+      }
+
+      void write_modes(const std::string &file) const
+      {
+        model.write_modes(file, modes.shapes, modes.frequencies_hz());
       }
 
       ElasticModel         model;
@@ -181,6 +192,11 @@ namespace floe::structure
         return {integrator_->kinetic_energy(), integrator_->strain_energy(), integrator_->external_work()};
       }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
+      bool write_modes(const std::string &file) const override
+      {
+        fe_.write_modes(file);
+        return true;
+      }
       StructureCost cost() const override
       {
         return {fe_.model.n_dofs(), fe_.model.assembly_seconds(),
@@ -275,6 +291,11 @@ namespace floe::structure
         return {integrator_.kinetic_energy(), integrator_.strain_energy(), external_work_};
       }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
+      bool write_modes(const std::string &file) const override
+      {
+        fe_.write_modes(file);
+        return true;
+      }
       StructureCost cost() const override
       {
         return {integrator_.n_modes(), fe_.model.assembly_seconds(), 0.0, fe_.mode_seconds, step_seconds_, n_steps_};

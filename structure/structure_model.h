@@ -71,6 +71,8 @@ namespace floe::structure
     /// Writes the deformed structure with its stress (.vtu); false where there is nothing to
     /// write beyond the surface (rigid).
     virtual bool write_vtu(const std::string &file) const;
+    /// Writes the natural mode shapes (.vtu); false where there are none (rigid).
+    virtual bool write_modes(const std::string &file) const;
 
     /// Everything that evolves (time, motion, the loads' work), for a checkpoint; restore()
     /// takes it back into a structure built from the same parameters with the same time step
