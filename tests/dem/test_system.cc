@@ -2,6 +2,7 @@
 // against brute force, independence of the thread count, and refusal of bad scenes.
 #include "dem/input_error.h"
 #include "dem/system.h"
+#include "dem/wall/plane_wall.h"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -188,4 +189,36 @@ TEST(System, RefusesAnEmptySceneAndAnUnsafeTimeStep)
       EXPECT_NE(message.find("time_step"), std::string::npos) << message;
       EXPECT_NE(message.find("Rayleigh"), std::string::npos) << message;
     }
+}
+
+TEST(System, SphereThrownOnARoughFloorSlidesAtMuGThenRolls)
+{
+  // A sphere set down sliding at v0 on a floor with friction mu: while it slips its speed falls
+  // at mu g and its spin grows at 5 mu g / (2 R); it rolls without slipping from t = 2 v0 / (7 mu g),
+  // at 5/7 v0 (a solid sphere), and then keeps that speed.
+  const double radius = 0.01, v0 = 0.5, mu = 0.3, g = 9.81;
+  const Material ice{"ice", 1.0e8, 0.3, 900.0};
+  ParticleStore particles;
+  // Resting on the floor at its equilibrium overlap (a few micrometres), so that it does not bounce.
+  const double weight = 900.0 * 4.0 / 3.0 * M_PI * std::pow(radius, 3) * g;
+  const double y_star = 1.0 / ((1.0 - 0.09) / 1.0e8 + (1.0 - 0.09) / 2.0e11);
+  const double overlap = std::pow(weight / (4.0 / 3.0 * y_star * std::sqrt(radius)), 2.0 / 3.0);
+  particles.add(Vec3(0.0, 0.0, radius - overlap), radius, 900.0, 0);
+  particles.velocity[0] = Vec3(v0, 0.0, 0.0);
+  SystemParameters parameters;
+  parameters.time_step = 2e-6;
+  System system(std::move(particles), MaterialTable({ice}, {0.1, mu, 0.0}), parameters);
+  PlaneWallParameters floor;
+  floor.interaction = {0.1, mu, 0.0};
+  system.add_wall(PlaneWall(floor));
+  system.initialize();
+  const double slip_time = 2.0 * v0 / (7.0 * mu * g);
+  while (system.time() < 0.5 * slip_time)
+    system.step();
+  EXPECT_NEAR(system.particles().velocity[0].x(), v0 - mu * g * system.time(), 0.01 * v0);
+  while (system.time() < 1.5 * slip_time)
+    system.step();
+  EXPECT_NEAR(system.particles().velocity[0].x(), 5.0 / 7.0 * v0, 0.01 * v0);
+  // Rolling: the contact point is at rest, v = omega R.
+  EXPECT_NEAR(system.particles().angular_velocity[0].y() * radius, system.particles().velocity[0].x(), 0.01 * v0);
 }
