@@ -80,6 +80,10 @@ namespace
         else
           throw dem::InputError("unknown option '" + option + "'; " + usage);
       }
+    for (const std::string &o : c.overrides)
+      if (c.restart && o.rfind("Run/", 0) != 0)
+        throw dem::InputError("override '" + o + "': a restart continues the run's own scene; only Run/... "
+                              "(the end time, output intervals) may change");
     if (c.output.empty())
       c.output = "out/" + std::filesystem::path(c.scene_file).stem().string();
     return c;
@@ -342,6 +346,7 @@ namespace
     if (c.restart)
       {
         read_checkpoint(folder, simulation, monitors, frames);
+        prm.print_parameters((folder / "scene.prm").string(), dealii::ParameterHandler::PRM);
         std::printf("restarting at t = %.6g s, step %llu\n", system.time(),
                     static_cast<unsigned long long>(system.n_steps()));
       }
@@ -451,7 +456,13 @@ namespace
             if (system.time() >= monitors.next_force - 1e-12)
               {
                 if (simulation.structure)
-                  simulation.check_no_particle_inside(scene.structure.model.cone);
+                  {
+                    double moved = 0.0;
+                    simulation.structure->surface_motion(displacement, velocity);
+                    for (const Vec3 &u : displacement)
+                      moved = std::max(moved, u.norm());
+                    simulation.check_no_particle_inside(scene.structure.model.cone, moved);
+                  }
                 timed(write_forces);
                 monitors.next_force += scene.run.force_interval;
               }

@@ -5,6 +5,8 @@
 #include "dem/wall/stl_reader.h"
 #include "dem/wall/triangle_mesh_wall.h"
 
+#include <deal.II/base/utilities.h>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -171,6 +173,8 @@ namespace floe::cases
     prm.declare_entry("hht alpha", "0", Double(0, 1.0 / 3.0), "0: Newmark average acceleration; up to 1/3: HHT numerical damping");
     prm.declare_entry("modes", std::to_string(d.n_modes), Integer(1, 200), "natural modes computed (and kept by the modal model)");
     prm.declare_entry("steps per exchange", "1", Integer(1, 100000), "DEM steps per structural step");
+    prm.declare_entry("rigid velocity", "0, 0, 0", dealii::Patterns::List(Double(), 3, 3),
+                      "mode = rigid: the surface's prescribed velocity vx, vy, vz [m/s] (0: fixed)");
     prm.leave_subsection();
   }
 
@@ -207,9 +211,14 @@ namespace floe::cases
     m.integration.hht_alpha        = prm.get_double("hht alpha");
     m.n_modes                      = prm.get_integer("modes");
     steps_per_exchange             = prm.get_integer("steps per exchange");
+    const std::vector<std::string> v = dealii::Utilities::split_string_list(prm.get("rigid velocity"));
+    rigid_velocity = Vec3(std::stod(v[0]), std::stod(v[1]), std::stod(v[2]));
     prm.leave_subsection();
     if (surface == "stl" && stl_file.empty())
       throw dem::InputError("parameter 'Structure/stl file' is empty, but 'Structure/surface' = stl");
+    if (rigid_velocity != Vec3::Zero() && m.mode != structure::StructureMode::rigid)
+      throw dem::InputError("parameter 'Structure/rigid velocity' is set, but 'Structure/mode' = " +
+                            structure::to_string(m.mode) + " (a prescribed motion is for the rigid mode)");
     if (surface == "stl" && m.mode != structure::StructureMode::rigid)
       throw dem::InputError("parameter 'Structure/mode' = " + structure::to_string(m.mode) +
                             " needs 'Structure/surface' = cone (an STL surface is rigid)");
@@ -315,7 +324,7 @@ namespace floe::cases
   }
 
   void
-  Simulation::check_no_particle_inside(const structure::ConeGeometry &cone) const
+  Simulation::check_no_particle_inside(const structure::ConeGeometry &cone, const double surface_motion) const
   {
     const dem::ParticleStore &p = system->particles();
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -324,7 +333,7 @@ namespace floe::cases
         if (x.z() < -cone.shaft_depth || x.z() > cone.height_above_waterline)
           continue;
         const double from_axis = std::hypot(x.x() - cone.centre.x(), x.y() - cone.centre.y());
-        if (from_axis < cone.radius_at(x.z()) - p.radius[i])
+        if (from_axis < cone.radius_at(x.z()) - p.radius[i] - surface_motion)
           throw dem::InstabilityError(
             "particle " + std::to_string(p.id[i]) + " went through the structure's surface at t = " +
             std::to_string(system->time()) + " s (its centre is " +
@@ -382,6 +391,7 @@ namespace floe::cases
     const structure::ElasticMaterial &steel = structure.model.material;
     wall.material    = dem::Material{"structure", steel.youngs_modulus, steel.poisson_ratio, steel.density};
     wall.interaction = structure.interaction;
+    wall.velocity    = structure.rigid_velocity;
     if (structure.surface == "stl")
       {
         const dem::StlMesh stl = dem::read_stl(structure.stl_file);
@@ -390,7 +400,7 @@ namespace floe::cases
       }
     else
       {
-        simulation.structure = structure::Structure::make(structure.model);
+        simulation.structure = structure::Structure::make(structure.model, structure.rigid_velocity);
         wall.vertices.assign(simulation.structure->surface_vertices().begin(),
                              simulation.structure->surface_vertices().end());
         wall.triangles = simulation.structure->surface_triangles();

@@ -15,6 +15,7 @@
 
 namespace floe::cases
 {
+  using dem::Vec3;
   /// Run control: how long, which step, how often to write.
   struct RunParameters
   {
@@ -57,6 +58,7 @@ namespace floe::cases
     structure::StructureParameters model;
     dem::InteractionProperties     interaction{0.1, 0.3, 0.0};
     unsigned int                   steps_per_exchange = 1;
+    Vec3                           rigid_velocity = Vec3::Zero(); ///< rigid mode's prescribed motion [m/s]
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm);
@@ -73,10 +75,11 @@ namespace floe::cases
     void step() { loop ? loop->step() : system->step(); }
     const dem::TriangleMeshWall &wall() const;
 
-    /// Throws dem::InstabilityError when a particle's centre lies inside the cone's surface by
-    /// more than its radius (it went through the wall: the contact was too soft for the speed
-    /// or the step too long).
-    void check_no_particle_inside(const structure::ConeGeometry &cone) const;
+    /// Throws dem::InstabilityError when a particle's centre lies inside the cone's surface at
+    /// rest by more than its radius plus @p surface_motion [m] (the largest displacement of the
+    /// surface now): it went through the wall, the contact too soft for the speed or the step
+    /// too long.
+    void check_no_particle_inside(const structure::ConeGeometry &cone, double surface_motion) const;
   };
 
   /// All of a scene.

@@ -25,7 +25,7 @@ namespace floe::coupling
     , structure_(structure)
     , steps_per_exchange_(steps_per_exchange)
   {
-    dem::require_in_range("Coupling/steps_per_exchange", steps_per_exchange, "", 1, dem::Bound::closed,
+    dem::require_in_range("Structure/steps per exchange", steps_per_exchange, "", 1, dem::Bound::closed,
                           100000, dem::Bound::closed);
     const double window = steps_per_exchange * system.time_step();
     if (std::abs(structure.time_step() - window) > 1e-9 * window)
@@ -99,9 +99,12 @@ namespace floe::coupling
   {
     if (structure_.mode() == structure::StructureMode::rigid)
       {
+        // The mesh moves with its own (prescribed) velocity; the structure keeps the clock.
         const auto start = std::chrono::steady_clock::now();
         system_.step();
         times_.dem += since(start);
+        if (++step_in_window_ == steps_per_exchange_)
+          step_in_window_ = 0, structure_.advance(average_load_);
         return;
       }
     auto start = std::chrono::steady_clock::now();
@@ -145,6 +148,7 @@ namespace floe::coupling
   {
     archive.section("coupling", [&] {
       archive.same(steps_per_exchange_, "the DEM steps per exchange");
+      archive.same(static_cast<int>(structure_.mode()), "the structure's mode (0 rigid, 1 elastic, 2 modal)");
       archive(step_in_window_);
       archive(n_exchanges_);
       for (std::vector<dem::Vec3> *v : {&load_sum_, &average_load_, &displacement_0_, &velocity_0_,

@@ -28,7 +28,7 @@ namespace floe::structure
   compute_modes(const ElasticModel &model, const unsigned int n_modes)
   {
     if (n_modes + 2 >= model.n_dofs())
-      throw dem::InputError("parameter 'Structure/n_modes' = " + std::to_string(n_modes) +
+      throw dem::InputError("parameter 'Structure/modes' = " + std::to_string(n_modes) +
                             " needs a finer mesh (the model has " + std::to_string(model.n_dofs()) +
                             " degrees of freedom)");
     const SparseCholesky inverse(model.stiffness_matrix()); // shift-invert about 0
@@ -37,8 +37,6 @@ namespace floe::structure
     ArpackSolver solver(control, ArpackSolver::AdditionalData(n_arnoldi, ArpackSolver::largest_magnitude, true));
     std::vector<std::complex<double>> eigenvalues(n_modes);
     std::vector<FeVector> vectors(n_modes, model.make_vector());
-    for (FeVector &v : vectors)
-      v = 1.0; // ARPACK starts from eigenvectors[0]; a constant is not orthogonal to the low modes
     solver.solve(model.stiffness_matrix(), model.mass_matrix(), inverse, eigenvalues, vectors, n_modes);
 
     std::vector<unsigned int> order(n_modes);
@@ -52,7 +50,17 @@ namespace floe::structure
         model.constraints().set_zero(phi);
         model.mass_matrix().vmult(m_phi, phi);
         phi /= std::sqrt(phi * m_phi);
-        modes.omega.push_back(std::sqrt(std::max(0.0, eigenvalues[k].real())));
+        // ARPACK's own failures are reported only in debug builds of deal.II: check each pair.
+        const double lambda = eigenvalues[k].real();
+        FeVector k_phi = model.make_vector(), residual = model.make_vector();
+        model.stiffness_matrix().vmult(k_phi, phi);
+        model.mass_matrix().vmult(residual, phi);
+        residual.sadd(-lambda, 1.0, k_phi);
+        model.constraints().set_zero(residual);
+        if (!(lambda > 0.0) || residual.l2_norm() > 1e-6 * k_phi.l2_norm())
+          throw std::runtime_error("the modal analysis did not converge (mode " + std::to_string(modes.omega.size() + 1) +
+                                   "); try fewer 'Structure/modes' or another mesh");
+        modes.omega.push_back(std::sqrt(lambda));
         modes.shapes.push_back(std::move(phi));
       }
     return modes;

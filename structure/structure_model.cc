@@ -118,10 +118,18 @@ namespace floe::structure
         Timer timer;
         modes        = compute_modes(model, std::max(2u, p.n_modes));
         mode_seconds = timer.wall_time();
+        // The first two distinct frequencies: an axisymmetric structure's modes come in pairs.
         const std::vector<double> f = modes.frequencies_hz();
+        double second = f[0];
+        for (const double fk : f)
+          if (fk > (1.0 + 1e-3) * f[0])
+            {
+              second = fk;
+              break;
+            }
         std::tie(mass_damping, stiffness_damping) = p.damping.coefficients(
           p.damping.frequency_1 > 0.0 ? p.damping.frequency_1 : f[0],
-          p.damping.frequency_2 > 0.0 ? p.damping.frequency_2 : f[1]);
+          p.damping.frequency_2 > 0.0 ? p.damping.frequency_2 : second);
         to_surface = model.interpolation(surface.vertex_points);
       }
 
@@ -322,6 +330,7 @@ namespace floe::structure
       }
       void restore(const std::vector<double> &state) override
       {
+        require_time_step();
         const std::size_t n = integrator_.n_modes();
         if (state.size() != 2 + 2 * n)
           throw std::invalid_argument("a modal structure state of another number of modes");

@@ -58,7 +58,9 @@ namespace floe::structure
     std::size_t                         n_fe_cells() const;
 
     /// One structural step under the loads @p vertex_loads [N] (the force on the structure at
-    /// each surface vertex), held constant over the step.
+    /// each surface vertex), the load of the step: the modal model holds it constant over the
+    /// step; Newmark / HHT take it as the load at the step's end (trapezoidal in time with the
+    /// previous step's).
     virtual void advance(const std::vector<Eigen::Vector3d> &vertex_loads);
 
     /// The surface vertices' displacement [m] and velocity [m/s] now.

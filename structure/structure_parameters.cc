@@ -66,10 +66,21 @@ namespace floe::structure
     const double w1 = 2.0 * M_PI * f_1, w2 = 2.0 * M_PI * f_2;
     if (ratio_1 == 0.0 && ratio_2 == 0.0)
       return {0.0, 0.0};
-    if (std::abs(w2 - w1) < 1e-12 * w1)
-      return {ratio_1 * w1, ratio_1 / w1}; // equal shares of mass and stiffness damping
+    if (std::abs(w2 - w1) < 1e-3 * w1)
+      {
+        if (ratio_1 != ratio_2)
+          throw dem::InputError("parameters 'Structure/damping ratio 1' and '2' differ (" + std::to_string(ratio_1) +
+                                ", " + std::to_string(ratio_2) + ") at one frequency (" + std::to_string(f_1) +
+                                " Hz); set 'Structure/damping frequency 1' and '2' apart");
+        return {ratio_1 * w1, ratio_1 / w1}; // equal shares of mass and stiffness damping
+      }
     const double b = 2.0 * (ratio_2 * w2 - ratio_1 * w1) / (w2 * w2 - w1 * w1);
     const double a = 2.0 * ratio_1 * w1 - b * w1 * w1;
+    if (a < 0.0 || b < 0.0)
+      throw dem::InputError("Rayleigh damping for 'Structure/damping ratio 1' = " + std::to_string(ratio_1) + " at " +
+                            std::to_string(f_1) + " Hz and 'damping ratio 2' = " + std::to_string(ratio_2) + " at " +
+                            std::to_string(f_2) + " Hz needs a negative coefficient (a = " + std::to_string(a) +
+                            " 1/s, b = " + std::to_string(b) + " s): choose ratios closer to each other");
     return {a, b};
   }
 
@@ -97,10 +108,9 @@ namespace floe::structure
     require_in_range(section + "/cell length", cell_length, "m (at most the shaft or neck length)",
                      0.05 * wall, Bound::closed, shortest_segment, Bound::closed);
     const double circumferential = 2.0 * M_PI * neck_radius / cells_around;
-    require_in_range(section + "/cells around", circumferential / wall,
-                     "(cell width round the neck / wall thickness: the mesh is too coarse to "
-                     "represent the wall; raise cells_around)",
-                     0.0, Bound::open, 50.0, Bound::closed);
+    require_in_range(section + "/cells around (the ratio of the cell width round the neck to the wall "
+                               "thickness; raise cells around)",
+                     circumferential / wall, "", 0.0, Bound::open, 50.0, Bound::closed);
     material.check(section);
     dem::require_non_negative(section + "/foundation stiffness", foundation_stiffness, "Pa/m");
     dem::require_non_negative(section + "/top mass", top_mass, "kg");
