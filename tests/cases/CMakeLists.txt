@@ -2,3 +2,6 @@
 add_test(NAME cases.RestartedRunMatchesTheUninterruptedOne
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
 set_tests_properties(cases.RestartedRunMatchesTheUninterruptedOne PROPERTIES LABELS fast TIMEOUT 600)
+add_test(NAME cases.DefaultSceneBreaksTheIceWithCroasdaleLoads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_scene_loads.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
+set_tests_properties(cases.DefaultSceneBreaksTheIceWithCroasdaleLoads PROPERTIES LABELS long TIMEOUT 1800)

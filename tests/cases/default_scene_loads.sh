@@ -1,0 +1,22 @@
+#!/bin/bash
+# Validation (label long): the default scene run to its end breaks the ice on the cone with the
+# loads of cases.md section 2's order-of-magnitude check. The ISO-type (Croasdale) breaking load
+# of the study's case is about 45-60 N; the peak Fx must lie within a factor 1.5 of that band
+# (30-90 N), the cone must be pushed up (mean Fz > 0, the downward-breaking cone's sign), bonds
+# must break, and no particle may be lost.
+#   default_scene_loads.sh FLOE SCENE
+set -uo pipefail
+floe=$1
+scene=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$floe" run "$scene" --set "Run/progress interval=1000" -o "$work/run" > "$work/log" || { cat "$work/log"; exit 1; }
+summary="$work/run/summary.json"
+value() { sed -n "s/.*\"$1\": {\"max\": \([-0-9.e+]*\), \"min\": \([-0-9.e+]*\), \"mean\": \([-0-9.e+]*\).*/\\$2/p" "$summary"; }
+fx_max=$(value Fx 1)
+fz_mean=$(value Fz 3)
+broken=$(sed -n 's/.*"bonds_broken": \([0-9]*\).*/\1/p' "$summary")
+lost=$(sed -n 's/.*"lost_particles": \([0-9]*\).*/\1/p' "$summary")
+echo "peak Fx $fx_max N (Croasdale: 45-60 N), mean Fz $fz_mean N, bonds broken $broken, lost $lost"
+awk -v fx="$fx_max" -v fz="$fz_mean" -v b="$broken" -v l="$lost" \
+  'BEGIN { exit !(fx > 30 && fx < 90 && fz > 0 && b > 0 && l == 0) }'
