@@ -408,9 +408,17 @@ namespace
                          static_cast<double>(system.particles().size())});
       for (int k = 0; k < 3; ++k)
         force[k].add(f[k]);
+      if (!simulation.structure)
+        return;
+      // The surface's motion, once per row: for the check that no particle went through the
+      // cone, and for response.csv.
+      simulation.structure->surface_motion(displacement, velocity);
+      double moved = 0.0;
+      for (const Vec3 &u : displacement)
+        moved = std::max(moved, u.norm());
+      simulation.check_no_particle_inside(scene.structure.model.cone, moved);
       if (!response)
         return;
-      flexible->surface_motion(displacement, velocity);
       const Vec3 &u = displacement[at_waterline], &v = velocity[at_waterline], &top = displacement[at_top];
       const coupling::InterfaceEnergy e = simulation.loop->energy();
       response->write_row({system.time(), u.x(), u.y(), u.z(), v.x(), v.y(), v.z(), top.x(), top.y(),
@@ -455,14 +463,6 @@ namespace
             simulation.step();
             if (system.time() >= monitors.next_force - 1e-12)
               {
-                if (simulation.structure)
-                  {
-                    double moved = 0.0;
-                    simulation.structure->surface_motion(displacement, velocity);
-                    for (const Vec3 &u : displacement)
-                      moved = std::max(moved, u.norm());
-                    simulation.check_no_particle_inside(scene.structure.model.cone, moved);
-                  }
                 timed(write_forces);
                 monitors.next_force += scene.run.force_interval;
               }
