@@ -2,6 +2,7 @@
 
 #include "dem/input_error.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace floe::dem
@@ -88,6 +89,13 @@ namespace floe::dem
     const HertzMindlinCoefficients c = HertzMindlinCoefficients::mix(materials_.at(a), materials_.at(b), interaction);
     pair_coefficients_[a * materials_.size() + b] = c;
     pair_coefficients_[b * materials_.size() + a] = c;
+  }
+
+  bool
+  MaterialTable::has_rolling_friction() const
+  {
+    return std::any_of(pair_coefficients_.begin(), pair_coefficients_.end(),
+                       [](const HertzMindlinCoefficients &c) { return c.rolling_friction > 0.0; });
   }
 
   HertzMindlinCoefficients

@@ -72,6 +72,9 @@ namespace floe::dem
       return pair_coefficients_[a * materials_.size() + b];
     }
 
+    /// Whether some pair of particle materials has rolling resistance.
+    bool has_rolling_friction() const;
+
     /// Coefficients of material @p a against a wall of material @p wall.
     HertzMindlinCoefficients with_wall(unsigned int                 a,
                                        const Material              &wall,

@@ -1,7 +1,7 @@
 #include "dem/bond/parallel_bond.h"
 
 #include "dem/checkpoint.h"
-#include "dem/contact/particle_contact.h"
+#include "dem/contact/hertz_mindlin.h"
 #include "dem/input_error.h"
 #include "dem/permute.h"
 
@@ -16,120 +16,258 @@ namespace floe::dem
     /// Bonds per block of ParallelBondModel::apply().
     constexpr std::size_t block_size = 64;
 
-    /// The geometry of one block of bonds, bond k of the block at index k: the square roots and
-    /// divisions of a whole block in one loop that the compiler vectorises, ahead of the bond law,
-    /// which then does not wait on them bond after bond.
-    struct BondGeometry
+    template <class T>
+    using Lanes = T[block_size];
+    /// A vector per lane, stored as three lanes of components.
+    using Lanes3 = double[3][block_size];
+
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "the bond state is read as plain doubles");
+
+    inline LaneVec3 lane(const Lanes3 &a, const std::size_t k) { return {a[0][k], a[1][k], a[2][k]}; }
+    inline Vec3     vec3(const Lanes3 &a, const std::size_t k) { return {a[0][k], a[1][k], a[2][k]}; }
+
+    inline void
+    set_lane(Lanes3 &a, const std::size_t k, const LaneVec3 &v)
     {
-      std::array<Vec3, block_size>   separation;       ///< x_j - x_i [m]
-      std::array<double, block_size> distance;         ///< |x_j - x_i| [m]
-      std::array<double, block_size> inverse_distance; ///< [1/m]
+      a[0][k] = v.x;
+      a[1][k] = v.y;
+      a[2][k] = v.z;
+    }
+
+    inline void set_lane(Lanes3 &a, const std::size_t k, const Vec3 &v) { set_lane(a, k, LaneVec3{v[0], v[1], v[2]}); }
+
+    /// The vector of bond @p k of an array of Vec3 seen as plain doubles.
+    inline LaneVec3 lane(const double *a, const std::size_t k) { return {a[3 * k], a[3 * k + 1], a[3 * k + 2]}; }
+
+    inline void
+    set_lane(double *a, const std::size_t k, const LaneVec3 &v)
+    {
+      a[3 * k]     = v.x;
+      a[3 * k + 1] = v.y;
+      a[3 * k + 2] = v.z;
+    }
+
+    /// The bond's centre seen from particle i: the middle of the gap between the two surfaces, the
+    /// same point seen from either particle (swap-symmetric).
+    template <class V>
+    inline V
+    centre_arm(const double radius_i, const double radius_j, const double distance, const V &normal)
+    {
+      return (radius_i + 0.5 * (distance - radius_i - radius_j)) * normal;
+    }
+
+    /// One block of bonds, bond k of the block in lane k: what the bond law needs of its two
+    /// particles, gathered from the ParticleStore, and what it gives back to them. Gathering
+    /// first lets the law run over the lanes as one vectorised loop; the sums into the particles
+    /// come after it, bond by bond, because two bonds of a block may share a particle.
+    struct BondLanes
+    {
+      // Gathered from the particles.
+      Lanes3        separation;          ///< x_j - x_i [m]
+      Lanes3        velocity_difference; ///< v_j - v_i [m/s]
+      Lanes3        spin_i, spin_j;      ///< w_i, w_j [rad/s]
+      Lanes<double> radius_i, radius_j;  ///< [m]
+      Lanes<double> inverse_mass_i, inverse_mass_j; ///< [1/kg]
+      // The pair's Hertz–Mindlin coefficients, one array per field.
+      Lanes<double> youngs, shear, friction, rolling_friction, normal_damping, tangential_damping;
+      // Given back.
+      Lanes3        force_on_j;             ///< [N]; i gets minus it
+      Lanes3        torque_on_i, torque_on_j; ///< [N m]
+      // 64-bit, as the doubles: a narrower type would make the compiler take 8 times as many
+      // bonds per vector iteration, far more than the registers hold.
+      Lanes<std::int64_t> state;   ///< the bond's BondState at the start of the step
+      Lanes<std::int64_t> failure; ///< a BondState: broken in this step, or intact
 
       void
-      compute(const BondStore &bonds, const std::size_t begin, const std::size_t n,
-              const ParticleStore &p)
+      gather(const BondStore &bonds, const std::size_t begin, const std::size_t n,
+             const ParticleStore &p, const MaterialTable &materials)
       {
-        // The squared norms as Vec3::norm() sums them, so that the distances are its bits.
         for (std::size_t k = 0; k < n; ++k)
           {
-            separation[k] = p.position[bonds.second[begin + k]] - p.position[bonds.first[begin + k]];
-            distance[k]   = separation[k].squaredNorm();
-          }
-#pragma omp simd
-        for (std::size_t k = 0; k < n; ++k)
-          {
-            distance[k]         = std::sqrt(distance[k]);
-            inverse_distance[k] = 1.0 / distance[k];
+            const std::uint32_t i = bonds.first[begin + k];
+            const std::uint32_t j = bonds.second[begin + k];
+            set_lane(separation, k, Vec3(p.position[j] - p.position[i]));
+            set_lane(velocity_difference, k, Vec3(p.velocity[j] - p.velocity[i]));
+            set_lane(spin_i, k, p.angular_velocity[i]);
+            set_lane(spin_j, k, p.angular_velocity[j]);
+            state[k]          = static_cast<std::int64_t>(bonds.state[begin + k]);
+            radius_i[k]       = p.radius[i];
+            radius_j[k]       = p.radius[j];
+            inverse_mass_i[k] = p.inverse_mass[i];
+            inverse_mass_j[k] = p.inverse_mass[j];
+            const HertzMindlinCoefficients &c = materials.pair(p.material[i], p.material[j]);
+            youngs[k]             = c.effective_youngs_modulus;
+            shear[k]              = c.effective_shear_modulus;
+            friction[k]           = c.friction;
+            rolling_friction[k]   = c.rolling_friction;
+            normal_damping[k]     = c.normal_damping_scale;
+            tangential_damping[k] = c.tangential_damping_scale;
           }
       }
     };
+
+    /// The bond law of physics.md section 3 and the pair's Hertz contact, lane by lane over the
+    /// @p n bonds from @p begin: reads the gathered lanes and the bonds' state, writes the state
+    /// back and the loads and failures into the lanes. With @p with_rolling the contact adds its
+    /// rolling resistance. No call takes the address of a local here, and `ivdep` rather than
+    /// `omp simd`: OpenMP's lowering would keep such locals in memory lane by lane, and GCC 12
+    /// then does not vectorise the loop.
+    template <bool with_rolling>
+    [[gnu::noinline]] void
+    bond_law(BondLanes &l, BondStore &bonds, const std::size_t begin, const std::size_t n,
+             const ParallelBondParameters &parameters, const double dt)
+    {
+      const double *length          = bonds.length.data() + begin;
+      const double *radius          = bonds.radius.data() + begin;
+      const double *axial_stiffness = bonds.axial_stiffness.data() + begin;
+      const double *shear_stiffness = bonds.shear_stiffness.data() + begin;
+      double       *shear_force     = bonds.shear_force_on_second[begin].data();
+      double       *twisting_moment = bonds.twisting_moment.data() + begin;
+      double       *bending_moment  = bonds.bending_moment_on_second[begin].data();
+      double       *contact_history = bonds.contact_history[begin].data();
+      const double tensile_strength = parameters.tensile_strength;
+      const double shear_strength   = parameters.shear_strength;
+#pragma GCC ivdep
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          const LaneVec3 separation = lane(l.separation, k);
+          const double   distance   = separation.norm();
+          const LaneVec3 normal     = separation * (1.0 / distance);
+          const double   radius_i   = l.radius_i[k];
+          const double   radius_j   = l.radius_j[k];
+          const LaneVec3 spin_i     = lane(l.spin_i, k);
+          const LaneVec3 spin_j     = lane(l.spin_j, k);
+          const LaneVec3 velocity_difference = lane(l.velocity_difference, k);
+
+          // The pair's Hertz contact (physics.md section 2), zero unless the two overlap; the
+          // contact point lies half the overlap inside each surface.
+          const double   overlap  = radius_i + radius_j - distance;
+          const bool     touching = overlap > 0.0;
+          const double   contact_overlap = touching ? overlap : 0.0;
+          const LaneVec3 contact_arm_i   = (radius_i - 0.5 * contact_overlap) * normal;
+          const LaneVec3 contact_arm_j   = (radius_j - 0.5 * contact_overlap) * normal;
+          const double   effective_radius = radius_i * radius_j / (radius_i + radius_j);
+          const double   effective_mass   = 1.0 / (l.inverse_mass_i[k] + l.inverse_mass_j[k]);
+          const LaneVec3 contact_velocity =
+            spin_i.cross(contact_arm_i) + spin_j.cross(contact_arm_j) - velocity_difference;
+          const HertzMindlinCoefficients c{l.youngs[k],         l.shear[k],
+                                           l.friction[k],       l.rolling_friction[k],
+                                           l.normal_damping[k], l.tangential_damping[k]};
+          LaneVec3 history = lane(contact_history, k);
+          const ContactForceOf<LaneVec3> contact = hertz_mindlin_force(
+            c, contact_overlap, effective_radius, effective_mass, normal, contact_velocity, dt, history);
+          set_lane(contact_history, k, zero_unless(touching, history));
+          const LaneVec3 contact_force_on_i = zero_unless(touching, contact.force);
+          LaneVec3 torque_on_i = contact_arm_i.cross(contact_force_on_i);
+          LaneVec3 torque_on_j = contact_arm_j.cross(contact_force_on_i);
+          if constexpr (with_rolling)
+            {
+              const LaneVec3 rolling = zero_unless(
+                touching, rolling_resistance_torque(c, effective_radius, contact.normal_force_magnitude,
+                                                    spin_i - spin_j));
+              torque_on_i += rolling;
+              torque_on_j -= rolling;
+            }
+
+          // The bond, from the relative motion of this step at its centre.
+          const bool     intact = l.state[k] == static_cast<std::int64_t>(BondState::intact);
+          const LaneVec3 arm_i  = centre_arm(radius_i, radius_j, distance, normal);
+          const LaneVec3 arm_j  = arm_i - separation;
+          const LaneVec3 motion_of_j =
+            (velocity_difference + spin_j.cross(arm_j) - spin_i.cross(arm_i)) * dt;
+          const LaneVec3 rotation_of_j = (spin_j - spin_i) * dt;
+
+          // kb_n A and kb_s A are stored; kb_n I = kb_n A Rb^2 / 4 and kb_s J = kb_s A Rb^2 / 2
+          // (A = pi Rb^2, I = pi Rb^4 / 4, J = pi Rb^4 / 2; physics.md section 3).
+          const double rb_squared   = radius[k] * radius[k];
+          const double axial        = axial_stiffness[k];
+          const double shear_k      = shear_stiffness[k];
+          const double normal_force = axial * (distance - length[k]); // tension > 0
+          const double twist_angle  = rotation_of_j.dot(normal);
+          const LaneVec3 shear = rotate_into_plane(lane(shear_force, k), normal) -
+                                 shear_k * tangential_part(motion_of_j, normal);
+          const LaneVec3 bending = rotate_into_plane(lane(bending_moment, k), normal) -
+                                   (0.25 * axial * rb_squared) * (rotation_of_j - twist_angle * normal);
+          const double twist = twisting_moment[k] - (0.5 * shear_k * rb_squared) * twist_angle;
+          // A broken bond carries nothing: its state is zeroed (a store whatever the state, so
+          // that the loop needs no masked stores).
+          const LaneVec3 shear_on_j = zero_unless(intact, shear);
+          const LaneVec3 bending_on_j = zero_unless(intact, bending);
+          const double   twist_on_j   = intact ? twist : 0.0;
+          set_lane(shear_force, k, shear_on_j);
+          set_lane(bending_moment, k, bending_on_j);
+          twisting_moment[k] = twist_on_j;
+
+          const LaneVec3 moment_on_j = twist_on_j * normal + bending_on_j;
+          const LaneVec3 force_on_j  = shear_on_j - (intact ? normal_force : 0.0) * normal;
+          set_lane(l.force_on_j, k, force_on_j - contact_force_on_i);
+          set_lane(l.torque_on_i, k, torque_on_i - arm_i.cross(shear_on_j) - moment_on_j);
+          set_lane(l.torque_on_j, k, torque_on_j + arm_j.cross(shear_on_j) + moment_on_j);
+
+          // Failure (physics.md 3): sigma = F_n/A + |M_b| Rb/I >= sigma_max, tau = |F_s|/A +
+          // |M_t| Rb/J >= tau_max; multiplied by A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
+          // The mode whose ratio (>= 1 breaks) is larger.
+          const double area             = pi * rb_squared;
+          const double inverse_rb       = 1.0 / radius[k];
+          const double tensile          = normal_force + 4.0 * inverse_rb * bending.norm();
+          const double shearing         = shear.norm() + 2.0 * inverse_rb * std::abs(twist);
+          const double tensile_capacity = tensile_strength * area;
+          const double shear_capacity   = shear_strength * area;
+          const bool   holds = tensile < tensile_capacity && shearing < shear_capacity;
+          const bool   in_tension = tensile * shear_capacity >= shearing * tensile_capacity;
+          l.failure[k] = intact && !holds
+                           ? static_cast<std::int64_t>(in_tension ? BondState::broken_tension
+                                                                  : BondState::broken_shear)
+                           : static_cast<std::int64_t>(BondState::intact);
+        }
+    }
   } // namespace
-
-  inline bool
-  ParallelBondModel::apply_one(BondStore &bonds, const std::size_t b, ParticleStore &p,
-                               const MaterialTable &materials, const double dt, const double time,
-                               const Vec3 &separation, const double distance,
-                               const double inverse_distance, BrokenBond &broken) const
-  {
-    const std::uint32_t i = bonds.first[b];
-    const std::uint32_t j = bonds.second[b];
-    if (distance < p.radius[i] + p.radius[j])
-      add_particle_contact(p, i, j, separation, distance, materials.pair(p.material[i], p.material[j]),
-                           dt, bonds.contact_history[b]);
-    else
-      bonds.contact_history[b].setZero();
-    if (bonds.state[b] != BondState::intact)
-      return false;
-
-    const Vec3   normal = separation * inverse_distance;
-    const double gap    = distance - p.radius[i] - p.radius[j];
-    // The bond's centre, the same point seen from either particle (swap-symmetric).
-    const Vec3 arm_i = (p.radius[i] + 0.5 * gap) * normal;
-    const Vec3 arm_j = arm_i - separation;
-    const Vec3 motion_of_j = (p.velocity[j] + p.angular_velocity[j].cross(arm_j) -
-                              p.velocity[i] - p.angular_velocity[i].cross(arm_i)) * dt;
-    const Vec3 rotation_of_j = (p.angular_velocity[j] - p.angular_velocity[i]) * dt;
-
-    // kb_n A and kb_s A are stored; kb_n I = kb_n A Rb^2 / 4 and kb_s J = kb_s A Rb^2 / 2
-    // (A = pi Rb^2, I = pi Rb^4 / 4, J = pi Rb^4 / 2; physics.md section 3).
-    const double rb_squared = bonds.radius[b] * bonds.radius[b];
-    const double axial      = bonds.axial_stiffness[b];
-    const double shear_k    = bonds.shear_stiffness[b];
-
-    const double normal_force = axial * (distance - bonds.length[b]); // tension > 0
-    Vec3 &shear   = bonds.shear_force_on_second[b];
-    Vec3 &bending = bonds.bending_moment_on_second[b];
-    double &twist = bonds.twisting_moment[b];
-    const double twist_angle = rotation_of_j.dot(normal);
-    shear   = rotate_into_plane(shear, normal) - shear_k * tangential_part(motion_of_j, normal);
-    bending = rotate_into_plane(bending, normal) -
-              (0.25 * axial * rb_squared) * (rotation_of_j - twist_angle * normal);
-    twist -= (0.5 * shear_k * rb_squared) * twist_angle;
-
-    const Vec3 force_on_j  = shear - normal_force * normal;
-    const Vec3 moment_on_j = twist * normal + bending;
-    p.force[j] += force_on_j;
-    p.force[i] -= force_on_j;
-    p.torque[j] += arm_j.cross(shear) + moment_on_j;
-    p.torque[i] -= arm_i.cross(shear) + moment_on_j;
-
-    // Failure (physics.md 3): sigma = F_n/A + |M_b| Rb/I >= sigma_max, tau = |F_s|/A + |M_t| Rb/J
-    // >= tau_max; multiplied by A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
-    const double area       = pi * rb_squared;
-    const double inverse_rb = 1.0 / bonds.radius[b];
-    const double tensile    = normal_force + 4.0 * inverse_rb * bending.norm();
-    const double shearing   = shear.norm() + 2.0 * inverse_rb * std::abs(twist);
-    const double tensile_capacity = parameters_.tensile_strength * area;
-    const double shear_capacity   = parameters_.shear_strength * area;
-    if (tensile < tensile_capacity && shearing < shear_capacity)
-      return false;
-    // The mode whose ratio (>= 1 breaks) is larger.
-    bonds.state[b] = tensile * shear_capacity >= shearing * tensile_capacity ? BondState::broken_tension
-                                                                             : BondState::broken_shear;
-    broken = {p.id[i], p.id[j], time, p.position[i] + arm_i, bonds.state[b]};
-    ++p.n_broken_bonds[i];
-    ++p.n_broken_bonds[j];
-    return true;
-  }
 
   void
   ParallelBondModel::apply(BondStore &bonds, const std::size_t begin, const std::size_t end,
                            ParticleStore &p, const MaterialTable &materials, const double dt,
                            const double time, std::vector<BrokenBond> &broken) const
   {
-    BondGeometry geometry;
+    const bool with_rolling = materials.has_rolling_friction();
+    BondLanes  l;
     for (std::size_t block_begin = begin; block_begin < end; block_begin += block_size)
       {
         const std::size_t n = std::min(block_size, end - block_begin);
-        geometry.compute(bonds, block_begin, n, p);
+        l.gather(bonds, block_begin, n, p, materials);
+        if (with_rolling)
+          bond_law<true>(l, bonds, block_begin, n, parameters_, dt);
+        else
+          bond_law<false>(l, bonds, block_begin, n, parameters_, dt);
         for (std::size_t k = 0; k < n; ++k)
           {
-            BrokenBond newly_broken;
-            if (apply_one(bonds, block_begin + k, p, materials, dt, time, geometry.separation[k],
-                          geometry.distance[k], geometry.inverse_distance[k], newly_broken))
-              broken.push_back(newly_broken);
+            const std::size_t   b = block_begin + k;
+            const std::uint32_t i = bonds.first[b];
+            const std::uint32_t j = bonds.second[b];
+            p.force[j] += vec3(l.force_on_j, k);
+            p.force[i] -= vec3(l.force_on_j, k);
+            p.torque[i] += vec3(l.torque_on_i, k);
+            p.torque[j] += vec3(l.torque_on_j, k);
+            if (l.failure[k] != static_cast<std::int64_t>(BondState::intact))
+              record_failure(bonds, b, static_cast<BondState>(l.failure[k]), p, time, broken);
           }
       }
+  }
+
+  void
+  ParallelBondModel::record_failure(BondStore &bonds, const std::size_t b, const BondState mode,
+                                    ParticleStore &p, const double time,
+                                    std::vector<BrokenBond> &broken)
+  {
+    const std::uint32_t i = bonds.first[b];
+    const std::uint32_t j = bonds.second[b];
+    const Vec3   separation = p.position[j] - p.position[i];
+    const double distance   = separation.norm();
+    const Vec3   centre =
+      p.position[i] + centre_arm<Vec3>(p.radius[i], p.radius[j], distance, separation / distance);
+    bonds.state[b] = mode;
+    broken.push_back({p.id[i], p.id[j], time, centre, mode});
+    ++p.n_broken_bonds[i];
+    ++p.n_broken_bonds[j];
   }
 
   void

@@ -112,12 +112,9 @@ namespace floe::dem
                std::vector<BrokenBond> &broken) const;
 
   private:
-    /// Bond @p b of apply(), given its pair's separation x_j - x_i, distance and 1 / distance.
-    /// Returns true when the bond broke in this step, in which case @p broken describes it.
-    inline bool apply_one(BondStore &bonds, std::size_t b, ParticleStore &particles,
-                          const MaterialTable &materials, double dt, double time,
-                          const Vec3 &separation, double distance, double inverse_distance,
-                          BrokenBond &broken) const;
+    /// Marks bond @p b broken in @p mode and appends where and when to @p broken.
+    static void record_failure(BondStore &bonds, std::size_t b, BondState mode, ParticleStore &particles,
+                               double time, std::vector<BrokenBond> &broken);
 
     ParallelBondParameters parameters_;
   };

@@ -4,7 +4,8 @@
 // constant-torque rolling resistance. One inline function serves every contact in the DEM:
 // particle–particle, the Hertz part of a bonded pair, and particle–wall (R*, m* of the wall
 // infinite). The attractive normal force at the very end of a contact is kept, not clipped, so
-// the restitution of a collision is the input e (oracles.md, Contact).
+// the restitution of a collision is the input e (oracles.md, Contact). The functions are templates
+// over the vector type (Vec3, or LaneVec3 in the bond kernel's lane loop; see vector.h).
 #include "dem/material.h"
 #include "dem/vector.h"
 
@@ -13,11 +14,13 @@
 namespace floe::dem
 {
   /// What one contact exerts on its first body, i.
-  struct ContactForce
+  template <class V>
+  struct ContactForceOf
   {
-    Vec3   force;                  ///< on i [N]; the second body gets -force
+    V      force;                  ///< on i [N]; the second body gets -force
     double normal_force_magnitude; ///< |F_n| [N], the Coulomb and rolling-resistance scale
   };
+  using ContactForce = ContactForceOf<Vec3>;
 
   /// Hertz–Mindlin force on body i of a contact (physics.md section 2).
   /// @param overlap            delta_n > 0 [m]
@@ -28,15 +31,16 @@ namespace floe::dem
   /// @param dt                 time step [s]
   /// @param tangential_displacement  delta_t [m], the contact history: rotated into the current
   ///                           tangent plane, incremented, and truncated at the Coulomb cap
-  inline ContactForce
+  template <class V>
+  inline ContactForceOf<V>
   hertz_mindlin_force(const HertzMindlinCoefficients &c,
                       const double                    overlap,
                       const double                    effective_radius,
                       const double                    effective_mass,
-                      const Vec3                     &normal,
-                      const Vec3                     &relative_velocity,
+                      const V                        &normal,
+                      const V                        &relative_velocity,
                       const double                    dt,
-                      Vec3                           &tangential_displacement)
+                      V                              &tangential_displacement)
   {
     const double sqrt_radius_overlap = std::sqrt(effective_radius * overlap);
     // k_n = 4/3 Y* sqrt(R* d),  S_n = 2 Y* sqrt(R* d),  gamma_n = -2 sqrt(5/6) beta sqrt(S_n m*)
@@ -48,38 +52,38 @@ namespace floe::dem
 
     // k_t = S_t = 8 G* sqrt(R* d),  gamma_t = -2 sqrt(5/6) beta sqrt(S_t m*)
     const double tangential_stiffness = 8.0 * c.effective_shear_modulus * sqrt_radius_overlap;
-    const Vec3   tangential_velocity  = relative_velocity - approach_speed * normal;
+    const V      tangential_velocity  = relative_velocity - approach_speed * normal;
     tangential_displacement =
       rotate_into_plane(tangential_displacement, normal) + tangential_velocity * dt;
 
-    Vec3         tangential_force = -tangential_stiffness * tangential_displacement;
-    const double coulomb_limit    = c.friction * std::abs(normal_force);
-    const double elastic_squared  = tangential_force.squaredNorm();
-    if (elastic_squared > coulomb_limit * coulomb_limit)
-      {
-        // Sliding: the force sits on the Coulomb cap, and the history is truncated to match it.
-        tangential_force *= coulomb_limit / std::sqrt(elastic_squared);
-        tangential_displacement = -tangential_force / tangential_stiffness;
-      }
-    else
-      {
-        tangential_force -= (c.tangential_damping_scale * damping_root) * tangential_velocity;
-      }
-    return {tangential_force - normal_force * normal, std::abs(normal_force)};
+    // Sliding: the force sits on the Coulomb cap, and the history is truncated to match it;
+    // sticking, the dashpot adds to the spring. Branch-free, for the lane loops.
+    const V      elastic_force   = -tangential_stiffness * tangential_displacement;
+    const double coulomb_limit   = c.friction * std::abs(normal_force);
+    const double elastic_squared = elastic_force.squaredNorm();
+    const bool   sliding         = elastic_squared > coulomb_limit * coulomb_limit;
+    const V      capped_force    = elastic_force * (coulomb_limit / std::sqrt(elastic_squared));
+    const V      tangential_force =
+      select(sliding, capped_force,
+             V(elastic_force - (c.tangential_damping_scale * damping_root) * tangential_velocity));
+    tangential_displacement =
+      select(sliding, V(-capped_force / tangential_stiffness), tangential_displacement);
+    return {V(tangential_force - normal_force * normal), std::abs(normal_force)};
   }
 
   /// Constant-torque rolling resistance on body i: -mu_r R* |F_n| w_rel / |w_rel|, with w_rel the
   /// angular velocity of i relative to the other body. Zero when mu_r is zero or w_rel vanishes.
-  inline Vec3
+  template <class V>
+  inline V
   rolling_resistance_torque(const HertzMindlinCoefficients &c,
                             const double                    effective_radius,
                             const double                    normal_force_magnitude,
-                            const Vec3                     &relative_angular_velocity)
+                            const V                        &relative_angular_velocity)
   {
     const double speed = relative_angular_velocity.norm();
-    if (c.rolling_friction == 0.0 || speed == 0.0)
-      return Vec3::Zero();
-    return (-c.rolling_friction * effective_radius * normal_force_magnitude / speed) *
-           relative_angular_velocity;
+    const double scale = c.rolling_friction != 0.0 && speed != 0.0
+                           ? -c.rolling_friction * effective_radius * normal_force_magnitude / speed
+                           : 0.0;
+    return relative_angular_velocity * scale;
   }
 } // namespace floe::dem

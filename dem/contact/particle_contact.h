@@ -45,7 +45,7 @@ namespace floe::dem
     if (c.rolling_friction > 0.0)
       {
         const Vec3 rolling = rolling_resistance_torque(c, effective_radius, f.normal_force_magnitude,
-                                                       p.angular_velocity[i] - p.angular_velocity[j]);
+                                                       Vec3(p.angular_velocity[i] - p.angular_velocity[j]));
         p.torque[i] += rolling;
         p.torque[j] -= rolling;
       }
