@@ -14,7 +14,7 @@ namespace floe::dem
   namespace
   {
     /// Bonds per block of ParallelBondModel::apply().
-    constexpr std::size_t block_size = 64;
+    constexpr std::size_t block_size = 128;
 
     template <class T>
     using Lanes = T[block_size];
@@ -78,6 +78,8 @@ namespace floe::dem
       Lanes<std::int64_t> state;   ///< the bond's BondState at the start of the step
       Lanes<std::int64_t> failure; ///< a BondState: broken in this step, or intact
 
+      /// Fills lanes [0, n) from bonds begin, begin + 1, ...; the coefficients only where the
+      /// scene has several particle materials (with one, fill_coefficients() set them once).
       void
       gather(const BondStore &bonds, const std::size_t begin, const std::size_t n,
              const ParticleStore &p, const MaterialTable &materials)
@@ -95,14 +97,30 @@ namespace floe::dem
             radius_j[k]       = p.radius[j];
             inverse_mass_i[k] = p.inverse_mass[i];
             inverse_mass_j[k] = p.inverse_mass[j];
-            const HertzMindlinCoefficients &c = materials.pair(p.material[i], p.material[j]);
-            youngs[k]             = c.effective_youngs_modulus;
-            shear[k]              = c.effective_shear_modulus;
-            friction[k]           = c.friction;
-            rolling_friction[k]   = c.rolling_friction;
-            normal_damping[k]     = c.normal_damping_scale;
-            tangential_damping[k] = c.tangential_damping_scale;
           }
+        if (materials.n_materials() > 1)
+          for (std::size_t k = 0; k < n; ++k)
+            set_coefficients(k, materials.pair(p.material[bonds.first[begin + k]],
+                                               p.material[bonds.second[begin + k]]));
+      }
+
+      /// Sets every lane's coefficients to those of the scene's one material pair.
+      void
+      fill_coefficients(const MaterialTable &materials)
+      {
+        for (std::size_t k = 0; k < block_size; ++k)
+          set_coefficients(k, materials.pair(0, 0));
+      }
+
+      void
+      set_coefficients(const std::size_t k, const HertzMindlinCoefficients &c)
+      {
+        youngs[k]             = c.effective_youngs_modulus;
+        shear[k]              = c.effective_shear_modulus;
+        friction[k]           = c.friction;
+        rolling_friction[k]   = c.rolling_friction;
+        normal_damping[k]     = c.normal_damping_scale;
+        tangential_damping[k] = c.tangential_damping_scale;
       }
     };
 
@@ -230,6 +248,8 @@ namespace floe::dem
   {
     const bool with_rolling = materials.has_rolling_friction();
     BondLanes  l;
+    if (materials.n_materials() == 1)
+      l.fill_coefficients(materials);
     for (std::size_t block_begin = begin; block_begin < end; block_begin += block_size)
       {
         const std::size_t n = std::min(block_size, end - block_begin);

@@ -67,7 +67,7 @@ namespace floe::dem
       select(sliding, capped_force,
              V(elastic_force - (c.tangential_damping_scale * damping_root) * tangential_velocity));
     tangential_displacement =
-      select(sliding, V(-capped_force / tangential_stiffness), tangential_displacement);
+      select(sliding, V(capped_force * (-1.0 / tangential_stiffness)), tangential_displacement);
     return {V(tangential_force - normal_force * normal), std::abs(normal_force)};
   }
 
