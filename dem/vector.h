@@ -50,7 +50,7 @@ namespace floe::dem
   }
 
   /// @p a where @p condition holds, else @p b (per component for a lane, so branch-free there).
-  inline const Vec3 &
+  inline Vec3
   select(const bool condition, const Vec3 &a, const Vec3 &b)
   {
     return condition ? a : b;

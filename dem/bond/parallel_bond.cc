@@ -131,7 +131,7 @@ namespace floe::dem
     /// `omp simd`: OpenMP's lowering would keep such locals in memory lane by lane, and GCC 12
     /// then does not vectorise the loop.
     template <bool with_rolling>
-    [[gnu::noinline]] void
+    void
     bond_law(BondLanes &l, BondStore &bonds, const std::size_t begin, const std::size_t n,
              const ParallelBondParameters &parameters, const double dt)
     {
@@ -239,6 +239,37 @@ namespace floe::dem
                            : static_cast<std::int64_t>(BondState::intact);
         }
     }
+
+    /// Adds the loads of the lanes to the particles. The bonds come sorted by first particle, so
+    /// the loads on a first particle are summed over its run of bonds and added once.
+    void
+    add_loads(const BondLanes &l, const BondStore &bonds, const std::size_t begin,
+              const std::size_t n, ParticleStore &p)
+    {
+      std::uint32_t run_particle = bonds.first[begin];
+      Vec3          run_force    = Vec3::Zero();
+      Vec3          run_torque   = Vec3::Zero();
+      for (std::size_t k = 0; k < n; ++k)
+        {
+          const std::uint32_t i = bonds.first[begin + k];
+          const std::uint32_t j = bonds.second[begin + k];
+          if (i != run_particle)
+            {
+              p.force[run_particle] += run_force;
+              p.torque[run_particle] += run_torque;
+              run_force.setZero();
+              run_torque.setZero();
+              run_particle = i;
+            }
+          const Vec3 force_on_j = vec3(l.force_on_j, k);
+          p.force[j] += force_on_j;
+          p.torque[j] += vec3(l.torque_on_j, k);
+          run_force -= force_on_j;
+          run_torque += vec3(l.torque_on_i, k);
+        }
+      p.force[run_particle] += run_force;
+      p.torque[run_particle] += run_torque;
+    }
   } // namespace
 
   void
@@ -258,18 +289,11 @@ namespace floe::dem
           bond_law<true>(l, bonds, block_begin, n, parameters_, dt);
         else
           bond_law<false>(l, bonds, block_begin, n, parameters_, dt);
+        add_loads(l, bonds, block_begin, n, p);
         for (std::size_t k = 0; k < n; ++k)
-          {
-            const std::size_t   b = block_begin + k;
-            const std::uint32_t i = bonds.first[b];
-            const std::uint32_t j = bonds.second[b];
-            p.force[j] += vec3(l.force_on_j, k);
-            p.force[i] -= vec3(l.force_on_j, k);
-            p.torque[i] += vec3(l.torque_on_i, k);
-            p.torque[j] += vec3(l.torque_on_j, k);
-            if (l.failure[k] != static_cast<std::int64_t>(BondState::intact))
-              record_failure(bonds, b, static_cast<BondState>(l.failure[k]), p, time, broken);
-          }
+          if (l.failure[k] != static_cast<std::int64_t>(BondState::intact))
+            record_failure(bonds, block_begin + k, static_cast<BondState>(l.failure[k]), p, time,
+                           broken);
       }
   }
 
