@@ -62,12 +62,13 @@ namespace floe::dem
     const double coulomb_limit   = c.friction * std::abs(normal_force);
     const double elastic_squared = elastic_force.squaredNorm();
     const bool   sliding         = elastic_squared > coulomb_limit * coulomb_limit;
-    const V      capped_force    = elastic_force * (coulomb_limit / std::sqrt(elastic_squared));
+    const double cap_scale       = coulomb_limit / std::sqrt(elastic_squared);
     const V      tangential_force =
-      select(sliding, capped_force,
+      select(sliding, V(elastic_force * cap_scale),
              V(elastic_force - (c.tangential_damping_scale * damping_root) * tangential_velocity));
+    // The truncated history, -capped force / k_t, is the history scaled as the force was.
     tangential_displacement =
-      select(sliding, V(capped_force * (-1.0 / tangential_stiffness)), tangential_displacement);
+      select(sliding, V(tangential_displacement * cap_scale), tangential_displacement);
     return {V(tangential_force - normal_force * normal), std::abs(normal_force)};
   }
 

@@ -1,5 +1,6 @@
 // Potyondy–Cundall parallel bond (physics.md section 3) against oracles.md, Parallel bond.
 #include "dem/bond/parallel_bond.h"
+#include "dem/contact/particle_contact.h"
 #include "dem/system.h"
 
 #include <gtest/gtest.h>
@@ -137,6 +138,81 @@ TEST(ParallelBond, PureShearBreaksAtShearStrengthTimesArea)
   // stretch only to second order (5e-7); one increment is 8e-5 of the strength: 2e-4 covers both.
   const double strength = bond_parameters().shear_strength * area;
   EXPECT_NEAR(last_force, strength, 2e-4 * strength);
+}
+
+TEST(ParallelBond, ABrokenBondsPairFeelsTheContactLawOfAnyPair)
+{
+  // A broken bond keeps only its pair's Hertz contact until the next rebuild, computed lane by
+  // lane in the bond kernel. Over more pairs than one block, with two materials, rolling
+  // resistance, pairs apart and pairs overlapping, sticking and sliding (a history of up to 3e-5 m
+  // against the ~1.4e-5 m at which these contacts reach the Coulomb cap), the kernel must give
+  // what the contact kernel of unbonded pairs gives.
+  MaterialTable materials({Material{"ice", 1.0e8, 0.3, 900.0}, Material{"dense ice", 3.0e8, 0.25, 1000.0}},
+                          {0.1, 0.3, 0.05});
+  materials.set_interaction(0, 1, {0.5, 0.4, 0.02});
+  const ParallelBondModel model(bond_parameters());
+  ParticleStore           particles;
+  BondStore               bonds;
+  std::mt19937            random(7);
+  const auto uniform = [&](const double a, const double b) {
+    return std::uniform_real_distribution<double>(a, b)(random);
+  };
+  const auto vector = [&](const double size) {
+    return Vec3(uniform(-size, size), uniform(-size, size), uniform(-size, size));
+  };
+  const std::uint32_t n_pairs = 150;
+  for (std::uint32_t k = 0; k < n_pairs; ++k)
+    {
+      const double radius_a = radius * uniform(0.8, 1.2), radius_b = radius * uniform(0.8, 1.2);
+      const Vec3   axis     = vector(1.0).normalized();
+      const Vec3   centre(0.05 * k, 0.0, 0.0);
+      particles.add(centre, radius_a, density, k % 2, vector(0.1));
+      particles.add(centre + (radius_a + radius_b) * uniform(0.97, 1.01) * axis, radius_b, density,
+                    (k / 2) % 2, vector(0.1));
+      particles.angular_velocity[2 * k]     = vector(5.0);
+      particles.angular_velocity[2 * k + 1] = vector(5.0);
+      bonds.add(2 * k, 2 * k + 1, particles, model.parameters());
+      bonds.state.back()           = BondState::broken_tension;
+      bonds.contact_history.back() = tangential_part(vector(3.0e-5), axis);
+    }
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    particles.force[i] = particles.torque[i] = Vec3::Zero();
+  ParticleStore     expected = particles;
+  std::vector<Vec3> expected_history = bonds.contact_history;
+
+  const double            dt = 1.0e-6;
+  std::vector<BrokenBond> broken;
+  model.apply(bonds, 0, bonds.size(), particles, materials, dt, 0.0, broken);
+  EXPECT_TRUE(broken.empty());
+
+  std::size_t n_touching = 0;
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    {
+      const std::uint32_t i = bonds.first[b], j = bonds.second[b];
+      const Vec3   separation = expected.position[j] - expected.position[i];
+      const double distance   = separation.norm();
+      if (distance < expected.radius[i] + expected.radius[j])
+        {
+          ++n_touching;
+          add_particle_contact(expected, i, j, separation, distance,
+                               materials.pair(expected.material[i], expected.material[j]), dt,
+                               expected_history[b]);
+        }
+      else
+        expected_history[b].setZero();
+      EXPECT_LT((bonds.contact_history[b] - expected_history[b]).norm(),
+                1e-12 * (expected_history[b].norm() + 1e-30)) << "bond " << b;
+      EXPECT_EQ(bonds.shear_force_on_second[b], Vec3::Zero()) << "a broken bond carries no shear";
+    }
+  EXPECT_GT(n_touching, n_pairs / 4);
+  EXPECT_LT(n_touching, 3 * n_pairs / 4);
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+      const double force_scale  = expected.force[i].norm() + 1e-30;
+      const double torque_scale = expected.torque[i].norm() + 1e-30;
+      EXPECT_LT((particles.force[i] - expected.force[i]).norm(), 1e-12 * force_scale) << i;
+      EXPECT_LT((particles.torque[i] - expected.torque[i]).norm(), 1e-12 * torque_scale) << i;
+    }
 }
 
 TEST(ParallelBond, SwappingTheParticlesChangesNoForceOrMoment)
