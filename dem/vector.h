@@ -49,19 +49,6 @@ namespace floe::dem
     return {condition ? v.x : 0.0, condition ? v.y : 0.0, condition ? v.z : 0.0};
   }
 
-  /// @p a where @p condition holds, else @p b (per component for a lane, so branch-free there).
-  inline Vec3
-  select(const bool condition, const Vec3 &a, const Vec3 &b)
-  {
-    return condition ? a : b;
-  }
-
-  inline LaneVec3
-  select(const bool condition, const LaneVec3 &a, const LaneVec3 &b)
-  {
-    return {condition ? a.x : b.x, condition ? a.y : b.y, condition ? a.z : b.z};
-  }
-
   /// The part of @p v normal to the unit vector @p n.
   template <class V>
   inline V

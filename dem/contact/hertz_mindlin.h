@@ -56,19 +56,18 @@ namespace floe::dem
     tangential_displacement =
       rotate_into_plane(tangential_displacement, normal) + tangential_velocity * dt;
 
-    // Sliding: the force sits on the Coulomb cap, and the history is truncated to match it;
-    // sticking, the dashpot adds to the spring. Branch-free, for the lane loops.
+    // Sliding: the force sits on the Coulomb cap (the spring force scaled down, no dashpot), and
+    // the history, -capped force / k_t, is scaled as the force was; sticking, the scale is 1 and
+    // the dashpot adds to the spring. Selects of scalars only, so that a lane loop runs it
+    // branch-free and a scalar caller computes the cap only when it slides.
     const V      elastic_force   = -tangential_stiffness * tangential_displacement;
     const double coulomb_limit   = c.friction * std::abs(normal_force);
     const double elastic_squared = elastic_force.squaredNorm();
     const bool   sliding         = elastic_squared > coulomb_limit * coulomb_limit;
-    const double cap_scale       = coulomb_limit / std::sqrt(elastic_squared);
-    const V      tangential_force =
-      select(sliding, V(elastic_force * cap_scale),
-             V(elastic_force - (c.tangential_damping_scale * damping_root) * tangential_velocity));
-    // The truncated history, -capped force / k_t, is the history scaled as the force was.
-    tangential_displacement =
-      select(sliding, V(tangential_displacement * cap_scale), tangential_displacement);
+    const double cap_scale       = sliding ? coulomb_limit / std::sqrt(elastic_squared) : 1.0;
+    const double dashpot         = sliding ? 0.0 : c.tangential_damping_scale * damping_root;
+    const V      tangential_force = elastic_force * cap_scale - dashpot * tangential_velocity;
+    tangential_displacement *= cap_scale;
     return {V(tangential_force - normal_force * normal), std::abs(normal_force)};
   }
 
