@@ -23,10 +23,13 @@ namespace floe::dem
       return M_PI * depth * depth * (3.0 * radius - depth) / 3.0;
     }
 
-    /// R^2 acos((R - s)/R) - (R - s) sqrt(s (2R - s)) [m^2], the circular segment of depth s.
+    /// R^2 acos((R - s)/R) - (R - s) sqrt(s (2R - s)) [m^2], the circular segment of depth s;
+    /// pi R^2 without the arc cosine for a sphere wholly under water (most of a floating sheet).
     double
     segment_area(const double radius, const double depth)
     {
+      if (depth >= 2.0 * radius)
+        return radius * radius * M_PI;
       const double h = radius - depth; // signed height of the chord above the disc's centre
       return radius * radius * std::acos(std::clamp(h / radius, -1.0, 1.0)) -
              h * std::sqrt(std::max(0.0, depth * (2.0 * radius - depth)));
