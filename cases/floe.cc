@@ -103,7 +103,7 @@ namespace
   };
 
   /// The measured speed of the bonded sheet on one core (README), for the expected run time.
-  constexpr double measured_particle_steps_per_second = 3.0e6;
+  constexpr double measured_particle_steps_per_second = 6.0e6;
 
   void
   print_plan(const cases::Scene &scene, const cases::Simulation &simulation)

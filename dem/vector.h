@@ -30,11 +30,9 @@ namespace floe::dem
       return {y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x};
     }
 
-    LaneVec3 operator-() const { return {-x, -y, -z}; }
     LaneVec3 operator+(const LaneVec3 &o) const { return {x + o.x, y + o.y, z + o.z}; }
     LaneVec3 operator-(const LaneVec3 &o) const { return {x - o.x, y - o.y, z - o.z}; }
     LaneVec3 operator*(const double s) const { return {x * s, y * s, z * s}; }
-    LaneVec3 operator/(const double s) const { return {x / s, y / s, z / s}; }
     LaneVec3 &operator+=(const LaneVec3 &o) { return *this = *this + o; }
     LaneVec3 &operator-=(const LaneVec3 &o) { return *this = *this - o; }
     LaneVec3 &operator*=(const double s) { return *this = *this * s; }

@@ -1,13 +1,11 @@
 #include "dem/bond/parallel_bond.h"
 
 #include "dem/checkpoint.h"
-#include "dem/contact/hertz_mindlin.h"
+#include "dem/contact/particle_contact.h"
 #include "dem/input_error.h"
 #include "dem/permute.h"
 
 #include <algorithm>
-#include <array>
-#include <numeric>
 
 namespace floe::dem
 {
@@ -24,7 +22,7 @@ namespace floe::dem
     static_assert(sizeof(Vec3) == 3 * sizeof(double), "the bond state is read as plain doubles");
 
     inline LaneVec3 lane(const Lanes3 &a, const std::size_t k) { return {a[0][k], a[1][k], a[2][k]}; }
-    inline Vec3     vec3(const Lanes3 &a, const std::size_t k) { return {a[0][k], a[1][k], a[2][k]}; }
+    inline Vec3 vec3(const Lanes3 &a, const std::size_t k) { return {a[0][k], a[1][k], a[2][k]}; }
 
     inline void
     set_lane(Lanes3 &a, const std::size_t k, const LaneVec3 &v)
@@ -34,13 +32,21 @@ namespace floe::dem
       a[2][k] = v.z;
     }
 
-    inline void set_lane(Lanes3 &a, const std::size_t k, const Vec3 &v) { set_lane(a, k, LaneVec3{v[0], v[1], v[2]}); }
+    inline void
+    set_lane(Lanes3 &a, const std::size_t k, const Vec3 &v)
+    {
+      set_lane(a, k, LaneVec3{v[0], v[1], v[2]});
+    }
 
-    /// The vector of bond @p k of an array of Vec3 seen as plain doubles.
-    inline LaneVec3 lane(const double *a, const std::size_t k) { return {a[3 * k], a[3 * k + 1], a[3 * k + 2]}; }
+    /// The vector of bond @p k of an array of Vec3 (x, y, z interleaved) seen as plain doubles.
+    inline LaneVec3
+    interleaved(const double *a, const std::size_t k)
+    {
+      return {a[3 * k], a[3 * k + 1], a[3 * k + 2]};
+    }
 
     inline void
-    set_lane(double *a, const std::size_t k, const LaneVec3 &v)
+    set_interleaved(double *a, const std::size_t k, const LaneVec3 &v)
     {
       a[3 * k]     = v.x;
       a[3 * k + 1] = v.y;
@@ -69,7 +75,8 @@ namespace floe::dem
       Lanes<double> radius_i, radius_j;  ///< [m]
       Lanes<double> inverse_mass_i, inverse_mass_j; ///< [1/kg]
       // The pair's Hertz–Mindlin coefficients, one array per field.
-      Lanes<double> youngs, shear, friction, rolling_friction, normal_damping, tangential_damping;
+      Lanes<double> effective_youngs_modulus, effective_shear_modulus, friction, rolling_friction,
+                    normal_damping_scale, tangential_damping_scale;
       // Given back.
       Lanes3        force_on_j;             ///< [N]; i gets minus it
       Lanes3        torque_on_i, torque_on_j; ///< [N m]
@@ -115,24 +122,27 @@ namespace floe::dem
       void
       set_coefficients(const std::size_t k, const HertzMindlinCoefficients &c)
       {
-        youngs[k]             = c.effective_youngs_modulus;
-        shear[k]              = c.effective_shear_modulus;
-        friction[k]           = c.friction;
-        rolling_friction[k]   = c.rolling_friction;
-        normal_damping[k]     = c.normal_damping_scale;
-        tangential_damping[k] = c.tangential_damping_scale;
+        effective_youngs_modulus[k] = c.effective_youngs_modulus;
+        effective_shear_modulus[k]  = c.effective_shear_modulus;
+        friction[k]                 = c.friction;
+        rolling_friction[k]         = c.rolling_friction;
+        normal_damping_scale[k]     = c.normal_damping_scale;
+        tangential_damping_scale[k] = c.tangential_damping_scale;
       }
     };
 
     /// The bond law of physics.md section 3 and the pair's Hertz contact, lane by lane over the
-    /// @p n bonds from @p begin: reads the gathered lanes and the bonds' state, writes the state
-    /// back and the loads and failures into the lanes. With @p with_rolling the contact adds its
-    /// rolling resistance. No call takes the address of a local here, and `ivdep` rather than
-    /// `omp simd`: OpenMP's lowering would keep such locals in memory lane by lane, and GCC 12
-    /// then does not vectorise the loop.
+    /// @p n bonds from @p begin: reads the gathered lanes and the bonds' shear force, moments and
+    /// contact history, writes those back and the loads and failures into the lanes. With
+    /// @p with_rolling the contact adds its rolling resistance. `ivdep` rather than `omp simd`:
+    /// OpenMP's lowering, which comes before inlining, would keep every local that a call takes
+    /// by reference in memory lane by lane, and GCC 12 then does not vectorise the loop. The
+    /// lanes of pairs apart and of broken bonds are computed and then discarded by selects (never
+    /// multiplied by 0), so that a 0/0 there stays out of the results; this needs IEEE
+    /// arithmetic (no -ffast-math).
     template <bool with_rolling>
     void
-    bond_law(BondLanes &l, BondStore &bonds, const std::size_t begin, const std::size_t n,
+    bond_law(BondLanes &lanes, BondStore &bonds, const std::size_t begin, const std::size_t n,
              const ParallelBondParameters &parameters, const double dt)
     {
       const double *length          = bonds.length.data() + begin;
@@ -148,47 +158,36 @@ namespace floe::dem
 #pragma GCC ivdep
       for (std::size_t k = 0; k < n; ++k)
         {
-          const LaneVec3 separation = lane(l.separation, k);
+          const LaneVec3 separation = lane(lanes.separation, k);
           const double   distance   = separation.norm();
           const LaneVec3 normal     = separation * (1.0 / distance);
-          const double   radius_i   = l.radius_i[k];
-          const double   radius_j   = l.radius_j[k];
-          const LaneVec3 spin_i     = lane(l.spin_i, k);
-          const LaneVec3 spin_j     = lane(l.spin_j, k);
-          const LaneVec3 velocity_difference = lane(l.velocity_difference, k);
+          const double   radius_i   = lanes.radius_i[k];
+          const double   radius_j   = lanes.radius_j[k];
+          const LaneVec3 spin_i     = lane(lanes.spin_i, k);
+          const LaneVec3 spin_j     = lane(lanes.spin_j, k);
+          const LaneVec3 velocity_difference = lane(lanes.velocity_difference, k);
 
-          // The pair's Hertz contact (physics.md section 2), zero unless the two overlap; the
-          // contact point lies half the overlap inside each surface.
+          // The pair's Hertz contact (physics.md section 2), zero unless the two overlap.
           const double   overlap  = radius_i + radius_j - distance;
           const bool     touching = overlap > 0.0;
-          const double   contact_overlap = touching ? overlap : 0.0;
-          const LaneVec3 contact_arm_i   = (radius_i - 0.5 * contact_overlap) * normal;
-          const LaneVec3 contact_arm_j   = (radius_j - 0.5 * contact_overlap) * normal;
-          const double   effective_radius = radius_i * radius_j / (radius_i + radius_j);
-          const double   effective_mass   = 1.0 / (l.inverse_mass_i[k] + l.inverse_mass_j[k]);
-          const LaneVec3 contact_velocity =
-            spin_i.cross(contact_arm_i) + spin_j.cross(contact_arm_j) - velocity_difference;
-          const HertzMindlinCoefficients c{l.youngs[k],         l.shear[k],
-                                           l.friction[k],       l.rolling_friction[k],
-                                           l.normal_damping[k], l.tangential_damping[k]};
-          LaneVec3 history = lane(contact_history, k);
-          const ContactForceOf<LaneVec3> contact = hertz_mindlin_force(
-            c, contact_overlap, effective_radius, effective_mass, normal, contact_velocity, dt, history);
-          set_lane(contact_history, k, zero_unless(touching, history));
-          const LaneVec3 contact_force_on_i = zero_unless(touching, contact.force);
-          LaneVec3 torque_on_i = contact_arm_i.cross(contact_force_on_i);
-          LaneVec3 torque_on_j = contact_arm_j.cross(contact_force_on_i);
-          if constexpr (with_rolling)
-            {
-              const LaneVec3 rolling = zero_unless(
-                touching, rolling_resistance_torque(c, effective_radius, contact.normal_force_magnitude,
-                                                    spin_i - spin_j));
-              torque_on_i += rolling;
-              torque_on_j -= rolling;
-            }
+          const HertzMindlinCoefficients c{lanes.effective_youngs_modulus[k],
+                                           lanes.effective_shear_modulus[k],
+                                           lanes.friction[k],
+                                           lanes.rolling_friction[k],
+                                           lanes.normal_damping_scale[k],
+                                           lanes.tangential_damping_scale[k]};
+          LaneVec3 history = interleaved(contact_history, k);
+          LaneVec3 contact_force_on_i, torque_on_i, torque_on_j;
+          pair_contact_load(c, radius_i, radius_j, lanes.inverse_mass_i[k], lanes.inverse_mass_j[k],
+                            normal, touching ? overlap : 0.0, velocity_difference, spin_i, spin_j,
+                            with_rolling, dt, history, contact_force_on_i, torque_on_i, torque_on_j);
+          set_interleaved(contact_history, k, zero_unless(touching, history));
+          contact_force_on_i = zero_unless(touching, contact_force_on_i);
+          torque_on_i        = zero_unless(touching, torque_on_i);
+          torque_on_j        = zero_unless(touching, torque_on_j);
 
           // The bond, from the relative motion of this step at its centre.
-          const bool     intact = l.state[k] == static_cast<std::int64_t>(BondState::intact);
+          const bool     intact = lanes.state[k] == static_cast<std::int64_t>(BondState::intact);
           const LaneVec3 arm_i  = centre_arm(radius_i, radius_j, distance, normal);
           const LaneVec3 arm_j  = arm_i - separation;
           const LaneVec3 motion_of_j =
@@ -202,9 +201,9 @@ namespace floe::dem
           const double shear_k      = shear_stiffness[k];
           const double normal_force = axial * (distance - length[k]); // tension > 0
           const double twist_angle  = rotation_of_j.dot(normal);
-          const LaneVec3 shear = rotate_into_plane(lane(shear_force, k), normal) -
+          const LaneVec3 shear = rotate_into_plane(interleaved(shear_force, k), normal) -
                                  shear_k * tangential_part(motion_of_j, normal);
-          const LaneVec3 bending = rotate_into_plane(lane(bending_moment, k), normal) -
+          const LaneVec3 bending = rotate_into_plane(interleaved(bending_moment, k), normal) -
                                    (0.25 * axial * rb_squared) * (rotation_of_j - twist_angle * normal);
           const double twist = twisting_moment[k] - (0.5 * shear_k * rb_squared) * twist_angle;
           // A broken bond carries nothing: its state is zeroed (a store whatever the state, so
@@ -212,15 +211,15 @@ namespace floe::dem
           const LaneVec3 shear_on_j = zero_unless(intact, shear);
           const LaneVec3 bending_on_j = zero_unless(intact, bending);
           const double   twist_on_j   = intact ? twist : 0.0;
-          set_lane(shear_force, k, shear_on_j);
-          set_lane(bending_moment, k, bending_on_j);
+          set_interleaved(shear_force, k, shear_on_j);
+          set_interleaved(bending_moment, k, bending_on_j);
           twisting_moment[k] = twist_on_j;
 
           const LaneVec3 moment_on_j = twist_on_j * normal + bending_on_j;
           const LaneVec3 force_on_j  = shear_on_j - (intact ? normal_force : 0.0) * normal;
-          set_lane(l.force_on_j, k, force_on_j - contact_force_on_i);
-          set_lane(l.torque_on_i, k, torque_on_i - arm_i.cross(shear_on_j) - moment_on_j);
-          set_lane(l.torque_on_j, k, torque_on_j + arm_j.cross(shear_on_j) + moment_on_j);
+          set_lane(lanes.force_on_j, k, force_on_j - contact_force_on_i);
+          set_lane(lanes.torque_on_i, k, torque_on_i - arm_i.cross(shear_on_j) - moment_on_j);
+          set_lane(lanes.torque_on_j, k, torque_on_j + arm_j.cross(shear_on_j) + moment_on_j);
 
           // Failure (physics.md 3): sigma = F_n/A + |M_b| Rb/I >= sigma_max, tau = |F_s|/A +
           // |M_t| Rb/J >= tau_max; multiplied by A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
@@ -233,7 +232,7 @@ namespace floe::dem
           const double shear_capacity   = shear_strength * area;
           const bool   holds = tensile < tensile_capacity && shearing < shear_capacity;
           const bool   in_tension = tensile * shear_capacity >= shearing * tensile_capacity;
-          l.failure[k] = intact && !holds
+          lanes.failure[k] = intact && !holds
                            ? static_cast<std::int64_t>(in_tension ? BondState::broken_tension
                                                                   : BondState::broken_shear)
                            : static_cast<std::int64_t>(BondState::intact);
@@ -243,7 +242,7 @@ namespace floe::dem
     /// Adds the loads of the lanes to the particles. The bonds come sorted by first particle, so
     /// the loads on a first particle are summed over its run of bonds and added once.
     void
-    add_loads(const BondLanes &l, const BondStore &bonds, const std::size_t begin,
+    add_loads(const BondLanes &lanes, const BondStore &bonds, const std::size_t begin,
               const std::size_t n, ParticleStore &p)
     {
       std::uint32_t run_particle = bonds.first[begin];
@@ -261,11 +260,11 @@ namespace floe::dem
               run_torque.setZero();
               run_particle = i;
             }
-          const Vec3 force_on_j = vec3(l.force_on_j, k);
+          const Vec3 force_on_j = vec3(lanes.force_on_j, k);
           p.force[j] += force_on_j;
-          p.torque[j] += vec3(l.torque_on_j, k);
+          p.torque[j] += vec3(lanes.torque_on_j, k);
           run_force -= force_on_j;
-          run_torque += vec3(l.torque_on_i, k);
+          run_torque += vec3(lanes.torque_on_i, k);
         }
       p.force[run_particle] += run_force;
       p.torque[run_particle] += run_torque;
@@ -278,21 +277,21 @@ namespace floe::dem
                            const double time, std::vector<BrokenBond> &broken) const
   {
     const bool with_rolling = materials.has_rolling_friction();
-    BondLanes  l;
+    BondLanes  lanes;
     if (materials.n_materials() == 1)
-      l.fill_coefficients(materials);
+      lanes.fill_coefficients(materials);
     for (std::size_t block_begin = begin; block_begin < end; block_begin += block_size)
       {
         const std::size_t n = std::min(block_size, end - block_begin);
-        l.gather(bonds, block_begin, n, p, materials);
+        lanes.gather(bonds, block_begin, n, p, materials);
         if (with_rolling)
-          bond_law<true>(l, bonds, block_begin, n, parameters_, dt);
+          bond_law<true>(lanes, bonds, block_begin, n, parameters_, dt);
         else
-          bond_law<false>(l, bonds, block_begin, n, parameters_, dt);
-        add_loads(l, bonds, block_begin, n, p);
+          bond_law<false>(lanes, bonds, block_begin, n, parameters_, dt);
+        add_loads(lanes, bonds, block_begin, n, p);
         for (std::size_t k = 0; k < n; ++k)
-          if (l.failure[k] != static_cast<std::int64_t>(BondState::intact))
-            record_failure(bonds, block_begin + k, static_cast<BondState>(l.failure[k]), p, time,
+          if (lanes.failure[k] != static_cast<std::int64_t>(BondState::intact))
+            record_failure(bonds, block_begin + k, static_cast<BondState>(lanes.failure[k]), p, time,
                            broken);
       }
   }

@@ -23,7 +23,7 @@ namespace floe::dem
   using ContactForce = ContactForceOf<Vec3>;
 
   /// Hertz–Mindlin force on body i of a contact (physics.md section 2).
-  /// @param overlap            delta_n > 0 [m]
+  /// @param overlap            delta_n >= 0 [m] (0, a pair apart in a lane loop, gives no force)
   /// @param effective_radius   R* [m]
   /// @param effective_mass     m* [kg]
   /// @param normal             unit normal from i towards the other body

@@ -1,12 +1,61 @@
 #pragma once
-// The Hertz–Mindlin contact between two particles of the store, applied to both. Used by the
-// contact kernel for unbonded pairs and by the bond kernel for the contact part of a bonded pair,
-// so that the one law of hertz_mindlin.h is the only place its formulas live.
+// The Hertz–Mindlin contact between two particles, applied to both. pair_contact_load() is the
+// contact geometry and law of a pair (templated over Vec3 and LaneVec3, see vector.h); the
+// contact kernel of unbonded pairs calls it through add_particle_contact(), and the bond kernel
+// lane by lane for the contact part of a bonded pair, so that its formulas live in one place.
 #include "dem/contact/hertz_mindlin.h"
 #include "dem/particles.h"
 
 namespace floe::dem
 {
+  /// The contact of particles i and j (physics.md section 2): the force on i (j gets minus it)
+  /// and the torques on both; the contact point lies half the overlap inside each surface. The
+  /// loads come out through references, not as one struct, which the compiler would keep in
+  /// memory in the bond kernel's lane loop (and then not vectorise it).
+  /// @param normal               unit vector from i to j
+  /// @param overlap              R_i + R_j - |x_j - x_i| [m], >= 0 (0 gives no load)
+  /// @param velocity_difference  v_j - v_i [m/s]
+  /// @param with_rolling         whether to add the rolling resistance of @p c
+  /// @param history              the pair's tangential displacement [m], updated
+  template <class V>
+  inline void
+  pair_contact_load(const HertzMindlinCoefficients &c,
+                    const double                    radius_i,
+                    const double                    radius_j,
+                    const double                    inverse_mass_i,
+                    const double                    inverse_mass_j,
+                    const V                        &normal,
+                    const double                    overlap,
+                    const V                        &velocity_difference,
+                    const V                        &spin_i,
+                    const V                        &spin_j,
+                    const bool                      with_rolling,
+                    const double                    dt,
+                    V                              &history,
+                    V                              &force_on_i,
+                    V                              &torque_on_i,
+                    V                              &torque_on_j)
+  {
+    const V      arm_i            = (radius_i - 0.5 * overlap) * normal;
+    const V      arm_j            = (radius_j - 0.5 * overlap) * normal;
+    const double effective_radius = radius_i * radius_j / (radius_i + radius_j);
+    const double effective_mass   = 1.0 / (inverse_mass_i + inverse_mass_j);
+    // The velocity of i's contact point minus j's.
+    const V relative_velocity = V(spin_i.cross(arm_i)) + V(spin_j.cross(arm_j)) - velocity_difference;
+    const ContactForceOf<V> f = hertz_mindlin_force(c, overlap, effective_radius, effective_mass,
+                                                    normal, relative_velocity, dt, history);
+    force_on_i  = f.force;
+    torque_on_i = arm_i.cross(f.force);
+    torque_on_j = arm_j.cross(f.force);
+    if (with_rolling)
+      {
+        const V rolling = rolling_resistance_torque(c, effective_radius, f.normal_force_magnitude,
+                                                    V(spin_i - spin_j));
+        torque_on_i += rolling;
+        torque_on_j -= rolling;
+      }
+  }
+
   /// Adds the contact of slots i and j to their forces and torques (physics.md section 2).
   /// @param separation        x_j - x_i [m]
   /// @param distance          |x_j - x_i| [m], below R_i + R_j
@@ -21,33 +70,15 @@ namespace floe::dem
                        const double                    dt,
                        Vec3                           &history)
   {
-    const double radius_i = p.radius[i];
-    const double radius_j = p.radius[j];
-    const double overlap  = radius_i + radius_j - distance;
-    const Vec3   normal   = separation / distance;
-    // The contact point lies half the overlap inside each surface.
-    const Vec3 arm_i = (radius_i - 0.5 * overlap) * normal;
-    const Vec3 arm_j = (radius_j - 0.5 * overlap) * normal;
-
-    const double effective_radius = radius_i * radius_j / (radius_i + radius_j);
-    const double effective_mass   = 1.0 / (p.inverse_mass[i] + p.inverse_mass[j]);
-    const Vec3   relative_velocity = p.velocity[i] - p.velocity[j] +
-                                   p.angular_velocity[i].cross(arm_i) +
-                                   p.angular_velocity[j].cross(arm_j);
-
-    const ContactForce f = hertz_mindlin_force(c, overlap, effective_radius, effective_mass, normal,
-                                               relative_velocity, dt, history);
-    p.force[i] += f.force;
-    p.force[j] -= f.force;
-    p.torque[i] += arm_i.cross(f.force);
-    p.torque[j] += arm_j.cross(f.force);
-
-    if (c.rolling_friction > 0.0)
-      {
-        const Vec3 rolling = rolling_resistance_torque(c, effective_radius, f.normal_force_magnitude,
-                                                       Vec3(p.angular_velocity[i] - p.angular_velocity[j]));
-        p.torque[i] += rolling;
-        p.torque[j] -= rolling;
-      }
+    Vec3 force_on_i, torque_on_i, torque_on_j;
+    pair_contact_load<Vec3>(c, p.radius[i], p.radius[j], p.inverse_mass[i], p.inverse_mass[j],
+                            separation / distance, p.radius[i] + p.radius[j] - distance,
+                            p.velocity[j] - p.velocity[i], p.angular_velocity[i],
+                            p.angular_velocity[j], c.rolling_friction > 0.0, dt, history,
+                            force_on_i, torque_on_i, torque_on_j);
+    p.force[i] += force_on_i;
+    p.force[j] -= force_on_i;
+    p.torque[i] += torque_on_i;
+    p.torque[j] += torque_on_j;
   }
 } // namespace floe::dem

@@ -1,6 +1,7 @@
 // Potyondy–Cundall parallel bond (physics.md section 3) against oracles.md, Parallel bond.
 #include "dem/bond/parallel_bond.h"
 #include "dem/contact/particle_contact.h"
+#include "dem/lattice.h"
 #include "dem/system.h"
 
 #include <gtest/gtest.h>
@@ -212,6 +213,78 @@ TEST(ParallelBond, ABrokenBondsPairFeelsTheContactLawOfAnyPair)
       const double torque_scale = expected.torque[i].norm() + 1e-30;
       EXPECT_LT((particles.force[i] - expected.force[i]).norm(), 1e-12 * force_scale) << i;
       EXPECT_LT((particles.torque[i] - expected.torque[i]).norm(), 1e-12 * torque_scale) << i;
+    }
+}
+
+TEST(ParallelBond, OneCallOverManyBlocksEqualsOneCallPerBond)
+{
+  // The kernel works on blocks of bonds and sums the loads on a first particle over its run of
+  // bonds. On a disturbed lattice (bonds stretched and compressed, pairs overlapping, some bonds
+  // broken) with more bonds than several blocks, one call over all bonds must give what one call
+  // per bond gives, to rounding.
+  HcpSheetParameters sheet;
+  sheet.width             = 0.1;
+  sheet.length            = 0.1;
+  sheet.particle_diameter = 2 * radius;
+  sheet.n_layers          = 2;
+  ParticleStore particles;
+  add_hcp_sheet(particles, sheet);
+  const ParallelBondModel model(bond_parameters());
+  BondStore               bonds;
+  for (std::uint32_t i = 0; i < particles.size(); ++i)
+    for (std::uint32_t j = i + 1; j < particles.size(); ++j)
+      if ((particles.position[j] - particles.position[i]).norm() < 2 * radius * (1 + 1e-6))
+        bonds.add(i, j, particles, model.parameters());
+  ASSERT_GT(bonds.size(), 3u * 128u);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto vector = [&](const double size) {
+    return Vec3(size * unit(random), size * unit(random), size * unit(random));
+  };
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+      particles.position[i] += vector(0.02 * radius);
+      particles.velocity[i]         = vector(0.1);
+      particles.angular_velocity[i] = vector(5.0);
+      particles.force[i] = particles.torque[i] = Vec3::Zero();
+    }
+  for (std::size_t b = 0; b < bonds.size(); b += 7)
+    bonds.state[b] = BondState::broken_shear;
+  const MaterialTable materials({Material{"ice", 1.0e8, 0.3, density}}, {0.1, 0.3, 0.0});
+  ParticleStore particles_by_bond = particles;
+  BondStore     bonds_by_bond     = bonds;
+
+  const double            dt = 1.0e-6;
+  std::vector<BrokenBond> broken;
+  model.apply(bonds, 0, bonds.size(), particles, materials, dt, 0.0, broken);
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    model.apply(bonds_by_bond, b, b + 1, particles_by_bond, materials, dt, 0.0, broken);
+
+  double force_scale = 0.0, torque_scale = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+      force_scale  = std::max(force_scale, particles_by_bond.force[i].norm());
+      torque_scale = std::max(torque_scale, particles_by_bond.torque[i].norm());
+    }
+  ASSERT_GT(force_scale, 0.0);
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+      EXPECT_LT((particles.force[i] - particles_by_bond.force[i]).norm(), 1e-12 * force_scale) << i;
+      EXPECT_LT((particles.torque[i] - particles_by_bond.torque[i]).norm(), 1e-12 * torque_scale)
+        << i;
+    }
+  // The vector loop and its scalar remainder contract multiply-adds differently: equal to
+  // rounding, not bit for bit.
+  const auto close = [](const Vec3 &a, const Vec3 &b) {
+    return (a - b).norm() <= 1e-12 * (b.norm() + 1e-300);
+  };
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    {
+      EXPECT_TRUE(close(bonds.shear_force_on_second[b], bonds_by_bond.shear_force_on_second[b])) << b;
+      EXPECT_TRUE(close(bonds.bending_moment_on_second[b], bonds_by_bond.bending_moment_on_second[b]))
+        << b;
+      EXPECT_TRUE(close(bonds.contact_history[b], bonds_by_bond.contact_history[b])) << b;
+      EXPECT_EQ(bonds.state[b], bonds_by_bond.state[b]) << b;
     }
 }
 
