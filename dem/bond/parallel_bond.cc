@@ -131,6 +131,28 @@ namespace floe::dem
       }
     };
 
+    /// The state that a bond's loads give it (physics.md 3): broken in tension + bending when
+    /// sigma = F_n/A + |M_b| Rb/I >= sigma_max, in shear + twist when tau = |F_s|/A + |M_t| Rb/J
+    /// >= tau_max (the mode whose ratio, >= 1 breaks, is larger), else intact. Both sides are
+    /// multiplied by A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
+    inline std::int64_t
+    failure_state(const double normal_force, const LaneVec3 &shear, const double twist,
+                  const LaneVec3 &bending, const double rb, const double tensile_strength,
+                  const double shear_strength)
+    {
+      const double area             = pi * rb * rb;
+      const double inverse_rb       = 1.0 / rb;
+      const double tensile          = normal_force + 4.0 * inverse_rb * bending.norm();
+      const double shearing         = shear.norm() + 2.0 * inverse_rb * std::abs(twist);
+      const double tensile_capacity = tensile_strength * area;
+      const double shear_capacity   = shear_strength * area;
+      if (tensile < tensile_capacity && shearing < shear_capacity)
+        return static_cast<std::int64_t>(BondState::intact);
+      return static_cast<std::int64_t>(tensile * shear_capacity >= shearing * tensile_capacity
+                                         ? BondState::broken_tension
+                                         : BondState::broken_shear);
+    }
+
     /// The bond law of physics.md section 3 and the pair's Hertz contact, lane by lane over the
     /// @p n bonds from @p begin: reads the gathered lanes and the bonds' shear force, moments and
     /// contact history, writes those back and the loads and failures into the lanes. With
@@ -221,21 +243,10 @@ namespace floe::dem
           set_lane(lanes.torque_on_i, k, torque_on_i - arm_i.cross(shear_on_j) - moment_on_j);
           set_lane(lanes.torque_on_j, k, torque_on_j + arm_j.cross(shear_on_j) + moment_on_j);
 
-          // Failure (physics.md 3): sigma = F_n/A + |M_b| Rb/I >= sigma_max, tau = |F_s|/A +
-          // |M_t| Rb/J >= tau_max; multiplied by A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
-          // The mode whose ratio (>= 1 breaks) is larger.
-          const double area             = pi * rb_squared;
-          const double inverse_rb       = 1.0 / radius[k];
-          const double tensile          = normal_force + 4.0 * inverse_rb * bending.norm();
-          const double shearing         = shear.norm() + 2.0 * inverse_rb * std::abs(twist);
-          const double tensile_capacity = tensile_strength * area;
-          const double shear_capacity   = shear_strength * area;
-          const bool   holds = tensile < tensile_capacity && shearing < shear_capacity;
-          const bool   in_tension = tensile * shear_capacity >= shearing * tensile_capacity;
-          lanes.failure[k] = intact && !holds
-                           ? static_cast<std::int64_t>(in_tension ? BondState::broken_tension
-                                                                  : BondState::broken_shear)
-                           : static_cast<std::int64_t>(BondState::intact);
+          lanes.failure[k] =
+            intact ? failure_state(normal_force, shear, twist, bending, radius[k], tensile_strength,
+                                   shear_strength)
+                   : static_cast<std::int64_t>(BondState::intact);
         }
     }
 
