@@ -21,7 +21,11 @@ namespace floe::dem
 
     static_assert(sizeof(Vec3) == 3 * sizeof(double), "the bond state is read as plain doubles");
 
-    inline LaneVec3 lane(const Lanes3 &a, const std::size_t k) { return {a[0][k], a[1][k], a[2][k]}; }
+    inline LaneVec3
+    lane(const Lanes3 &a, const std::size_t k)
+    {
+      return {a[0][k], a[1][k], a[2][k]};
+    }
     inline Vec3 vec3(const Lanes3 &a, const std::size_t k) { return {a[0][k], a[1][k], a[2][k]}; }
 
     inline void
@@ -202,7 +206,8 @@ namespace floe::dem
           LaneVec3 contact_force_on_i, torque_on_i, torque_on_j;
           pair_contact_load(c, radius_i, radius_j, lanes.inverse_mass_i[k], lanes.inverse_mass_j[k],
                             normal, touching ? overlap : 0.0, velocity_difference, spin_i, spin_j,
-                            with_rolling, dt, history, contact_force_on_i, torque_on_i, torque_on_j);
+                            with_rolling, dt, history, contact_force_on_i, torque_on_i,
+                            torque_on_j);
           set_interleaved(contact_history, k, zero_unless(touching, history));
           contact_force_on_i = zero_unless(touching, contact_force_on_i);
           torque_on_i        = zero_unless(touching, torque_on_i);
@@ -225,8 +230,9 @@ namespace floe::dem
           const double twist_angle  = rotation_of_j.dot(normal);
           const LaneVec3 shear = rotate_into_plane(interleaved(shear_force, k), normal) -
                                  shear_k * tangential_part(motion_of_j, normal);
-          const LaneVec3 bending = rotate_into_plane(interleaved(bending_moment, k), normal) -
-                                   (0.25 * axial * rb_squared) * (rotation_of_j - twist_angle * normal);
+          const LaneVec3 bending =
+            rotate_into_plane(interleaved(bending_moment, k), normal) -
+            (0.25 * axial * rb_squared) * (rotation_of_j - twist_angle * normal);
           const double twist = twisting_moment[k] - (0.5 * shear_k * rb_squared) * twist_angle;
           // A broken bond carries nothing: its state is zeroed (a store whatever the state, so
           // that the loop needs no masked stores).

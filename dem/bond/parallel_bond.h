@@ -6,10 +6,10 @@
 // bond axis), and breaks for good when tension + bending or shear + twist reaches its strength.
 // The Hertz contact of a bonded pair, active while the two overlap, is evaluated here too, so
 // that bonded pairs stay out of the contact search. A broken bond keeps only that contact (from
-// the step after it broke, its shear force and moments are zero) until the next neighbour-list rebuild, when the pair passes to
-// the contact search with its history. The law runs on blocks of bonds, one bond per SIMD lane
-// (parallel_bond.cc): gather the two particles of each, apply the law to the whole block in one
-// vectorised loop, then add the loads to the particles.
+// the step after it broke, its shear force and moments are zero) until the next neighbour-list
+// rebuild, when the pair passes to the contact search with its history. The law runs on blocks
+// of bonds, one bond per SIMD lane (parallel_bond.cc): gather the two particles of each, apply
+// the law to the whole block in one vectorised loop, then add the loads to the particles.
 #include "dem/contact/pair_history.h"
 #include "dem/material.h"
 #include "dem/particles.h"
@@ -116,8 +116,9 @@ namespace floe::dem
 
   private:
     /// Marks bond @p b broken in @p mode and appends where and when to @p broken.
-    static void record_failure(BondStore &bonds, std::size_t b, BondState mode, ParticleStore &particles,
-                               double time, std::vector<BrokenBond> &broken);
+    static void record_failure(BondStore &bonds, std::size_t b, BondState mode,
+                               ParticleStore &particles, double time,
+                               std::vector<BrokenBond> &broken);
 
     ParallelBondParameters parameters_;
   };
