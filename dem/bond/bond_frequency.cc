@@ -33,12 +33,13 @@ namespace floe::dem
         const Vec3   separation = p.position[j] - p.position[i];
         const double distance   = separation.norm();
         const double half_gap   = 0.5 * (distance - p.radius[i] - p.radius[j]);
-        const double rb_squared = bonds.radius[b] * bonds.radius[b];
+        const BondStiffness k = bonds.stiffness(b, p);
+        const double rb_squared = k.radius * k.radius;
         normal     = separation / distance;
         arm_first  = p.radius[i] + half_gap;
         arm_second = p.radius[j] + half_gap;
-        axial      = bonds.axial_stiffness[b];
-        shear      = bonds.shear_stiffness[b];
+        axial      = k.axial;
+        shear      = k.shear;
         bending    = 0.25 * axial * rb_squared;
         twisting   = 0.5 * shear * rb_squared;
       }

@@ -171,14 +171,12 @@ namespace floe::dem
     bond_law(BondLanes &lanes, BondStore &bonds, const std::size_t begin, const std::size_t n,
              const ParallelBondParameters &parameters, const double dt)
     {
-      const double *length          = bonds.length.data() + begin;
-      const double *radius          = bonds.radius.data() + begin;
-      const double *axial_stiffness = bonds.axial_stiffness.data() + begin;
-      const double *shear_stiffness = bonds.shear_stiffness.data() + begin;
-      double       *shear_force     = bonds.shear_force_on_second[begin].data();
-      double       *twisting_moment = bonds.twisting_moment.data() + begin;
-      double       *bending_moment  = bonds.bending_moment_on_second[begin].data();
-      double       *contact_history = bonds.contact_history[begin].data();
+      const double        *inverse_length  = bonds.inverse_length.data() + begin;
+      double              *shear_force     = bonds.shear_force_on_second[begin].data();
+      double              *twisting_moment = bonds.twisting_moment.data() + begin;
+      double              *bending_moment  = bonds.bending_moment_on_second[begin].data();
+      double              *contact_history = bonds.contact_history[begin].data();
+      const ParallelBondParameters &material = bonds.parameters();
       const double tensile_strength = parameters.tensile_strength;
       const double shear_strength   = parameters.shear_strength;
 #pragma GCC ivdep
@@ -221,12 +219,16 @@ namespace floe::dem
             (velocity_difference + spin_j.cross(arm_j) - spin_i.cross(arm_i)) * dt;
           const LaneVec3 rotation_of_j = (spin_j - spin_i) * dt;
 
-          // kb_n A and kb_s A are stored; kb_n I = kb_n A Rb^2 / 4 and kb_s J = kb_s A Rb^2 / 2
-          // (A = pi Rb^2, I = pi Rb^4 / 4, J = pi Rb^4 / 2; physics.md section 3).
-          const double rb_squared   = radius[k] * radius[k];
-          const double axial        = axial_stiffness[k];
-          const double shear_k      = shear_stiffness[k];
-          const double normal_force = axial * (distance - length[k]); // tension > 0
+          // kb_n I = kb_n A Rb^2 / 4 and kb_s J = kb_s A Rb^2 / 2 (A = pi Rb^2, I = pi Rb^4 / 4,
+          // J = pi Rb^4 / 2; physics.md section 3); F_n = kb_n A (d - L) = E A (d / L - 1),
+          // tension > 0.
+          const BondStiffness stiffness =
+            bond_stiffness(material, radius_i, radius_j, inverse_length[k]);
+          const double rb_squared   = stiffness.radius * stiffness.radius;
+          const double axial        = stiffness.axial;
+          const double shear_k      = stiffness.shear;
+          const double normal_force =
+            pi * material.youngs_modulus * rb_squared * (distance * inverse_length[k] - 1.0);
           const double twist_angle  = rotation_of_j.dot(normal);
           const LaneVec3 shear = rotate_into_plane(interleaved(shear_force, k), normal) -
                                  shear_k * tangential_part(motion_of_j, normal);
@@ -250,7 +252,7 @@ namespace floe::dem
           set_lane(lanes.torque_on_j, k, torque_on_j + arm_j.cross(shear_on_j) + moment_on_j);
 
           lanes.failure[k] =
-            intact ? failure_state(normal_force, shear, twist, bending, radius[k], tensile_strength,
+            intact ? failure_state(normal_force, shear, twist, bending, stiffness.radius, tensile_strength,
                                    shear_strength)
                    : static_cast<std::int64_t>(BondState::intact);
         }
@@ -354,16 +356,15 @@ namespace floe::dem
     if (bonds.state[b] != BondState::intact)
       return 0.0;
     // F_n^2/(2 kn A) + |F_s|^2/(2 ks A) + M_t^2/(2 ks J) + |M_b|^2/(2 kn I)
-    const double rb_squared = bonds.radius[b] * bonds.radius[b];
-    const double axial      = bonds.axial_stiffness[b];
-    const double shear      = bonds.shear_stiffness[b];
+    const BondStiffness k = bonds.stiffness(b, particles);
+    const double rb_squared = k.radius * k.radius;
     const double stretch =
       (particles.position[bonds.second[b]] - particles.position[bonds.first[b]]).norm() -
-      bonds.length[b];
-    return 0.5 * axial * stretch * stretch +
-           bonds.shear_force_on_second[b].squaredNorm() / (2.0 * shear) +
-           bonds.twisting_moment[b] * bonds.twisting_moment[b] / (shear * rb_squared) +
-           bonds.bending_moment_on_second[b].squaredNorm() / (0.5 * axial * rb_squared);
+      1.0 / bonds.inverse_length[b];
+    return 0.5 * k.axial * stretch * stretch +
+           bonds.shear_force_on_second[b].squaredNorm() / (2.0 * k.shear) +
+           bonds.twisting_moment[b] * bonds.twisting_moment[b] / (k.shear * rb_squared) +
+           bonds.bending_moment_on_second[b].squaredNorm() / (0.5 * k.axial * rb_squared);
   }
 
   void
@@ -372,17 +373,17 @@ namespace floe::dem
   {
     if (a == b)
       throw InputError("a bond needs two different particles (slot " + std::to_string(a) + ")");
+    if (empty())
+      parameters_ = parameters;
+    else if (parameters.youngs_modulus != parameters_.youngs_modulus ||
+             parameters.poisson_ratio != parameters_.poisson_ratio ||
+             parameters.radius_ratio != parameters_.radius_ratio)
+      throw std::logic_error("BondStore::add(): the bonds of a store share one bond material");
     if (a > b)
       std::swap(a, b);
     first.push_back(a);
     second.push_back(b);
-    length.push_back((particles.position[b] - particles.position[a]).norm());
-    const double rb = parameters.radius_ratio * std::min(particles.radius[a], particles.radius[b]);
-    const double area_over_length = pi * rb * rb / length.back();
-    radius.push_back(rb);
-    axial_stiffness.push_back(parameters.youngs_modulus * area_over_length);
-    shear_stiffness.push_back(parameters.youngs_modulus / (2.0 * (1.0 + parameters.poisson_ratio)) *
-                              area_over_length);
+    inverse_length.push_back(1.0 / (particles.position[b] - particles.position[a]).norm());
     shear_force_on_second.push_back(Vec3::Zero());
     twisting_moment.push_back(0.0);
     bending_moment_on_second.push_back(Vec3::Zero());
@@ -400,8 +401,7 @@ namespace floe::dem
   BondStore::memory_bytes() const
   {
     return (first.capacity() + second.capacity()) * sizeof(std::uint32_t) +
-           (length.capacity() + radius.capacity() + axial_stiffness.capacity() +
-            shear_stiffness.capacity() + twisting_moment.capacity()) * sizeof(double) +
+           (inverse_length.capacity() + twisting_moment.capacity()) * sizeof(double) +
            (shear_force_on_second.capacity() + bending_moment_on_second.capacity() +
             contact_history.capacity()) * sizeof(Vec3) +
            state.capacity();
@@ -442,12 +442,9 @@ namespace floe::dem
   {
     permute(first, kept);
     permute(second, kept);
-    permute(length, kept);
-    permute(radius, kept);
-    permute(axial_stiffness, kept);
-    permute(shear_stiffness, kept);
-    permute(shear_force_on_second, kept);
+    permute(inverse_length, kept);
     permute(twisting_moment, kept);
+    permute(shear_force_on_second, kept);
     permute(bending_moment_on_second, kept);
     permute(contact_history, kept);
     permute(state, kept);
@@ -475,12 +472,9 @@ namespace floe::dem
   {
     archive(first);
     archive(second);
-    archive(length);
-    archive(radius);
-    archive(axial_stiffness);
-    archive(shear_stiffness);
-    archive(shear_force_on_second);
+    archive(inverse_length);
     archive(twisting_moment);
+    archive(shear_force_on_second);
     archive(bending_moment_on_second);
     archive(contact_history);
     archive(state);

@@ -53,15 +53,50 @@ namespace floe::dem
     BondState     mode;
   };
 
+  /// A bond's cross-section and stiffnesses (physics.md section 3).
+  struct BondStiffness
+  {
+    double radius; ///< Rb = lambda min(R_i, R_j) [m]
+    double axial;  ///< kb_n A = E pi Rb^2 / L [N/m]
+    double shear;  ///< kb_s A = G pi Rb^2 / L, G = E / (2 (1 + nu)) [N/m]
+  };
+
+  /// The stiffnesses of a bond of @p parameters between spheres of radii @p radius_i and
+  /// @p radius_j [m] formed at centre distance 1 / @p inverse_length.
+  inline BondStiffness
+  bond_stiffness(const ParallelBondParameters &parameters, const double radius_i,
+                 const double radius_j, const double inverse_length)
+  {
+    const double rb    = parameters.radius_ratio * (radius_i < radius_j ? radius_i : radius_j);
+    const double axial = pi * parameters.youngs_modulus * rb * rb * inverse_length;
+    return {rb, axial, axial * (0.5 / (1.0 + parameters.poisson_ratio))};
+  }
+
   /// The bonds of a scene. Slot indices refer to the ParticleStore; first[k] < second[k] always.
+  /// Per bond it keeps what changes (the loads, the pair's contact history, the state) and the
+  /// length at formation; the radius and stiffnesses derive from the particles' radii and the
+  /// store's one bond material (bond_stiffness()): the bond kernel computes them faster than it
+  /// would read them (24 bytes more per bond and step).
   class BondStore
   {
   public:
     std::size_t size() const { return first.size(); }
+    bool        empty() const { return first.empty(); }
 
-    /// Adds a bond between slots a and b (any order) with the current centre distance as L.
+    /// Adds a bond between slots a and b (any order) with the current centre distance as L. All
+    /// bonds of a store share one bond material: @p parameters must be those of the first bond.
     void add(std::uint32_t a, std::uint32_t b, const ParticleStore &particles,
              const ParallelBondParameters &parameters);
+
+    /// The bond material of the store (that of its first bond).
+    const ParallelBondParameters &parameters() const { return parameters_; }
+    /// Bond @p b's radius and stiffnesses.
+    BondStiffness
+    stiffness(const std::size_t b, const ParticleStore &particles) const
+    {
+      return bond_stiffness(parameters_, particles.radius[first[b]], particles.radius[second[b]],
+                            inverse_length[b]);
+    }
 
     std::size_t n_intact() const;
     std::size_t memory_bytes() const;
@@ -78,11 +113,8 @@ namespace floe::dem
     void archive_state(StateArchive &archive);
 
     // Per bond, structure of arrays.
-    std::vector<std::uint32_t> first, second;       ///< particle slots, first < second
-    std::vector<double>        length;              ///< L, centre distance at formation [m]
-    std::vector<double>        radius;              ///< Rb [m]
-    std::vector<double>        axial_stiffness;     ///< kb_n A = E A / L [N/m]
-    std::vector<double>        shear_stiffness;     ///< kb_s A = G A / L [N/m]
+    std::vector<std::uint32_t> first, second;         ///< particle slots, first < second
+    std::vector<double>        inverse_length;        ///< 1/L, L the centre distance at formation [1/m]
     std::vector<Vec3>          shear_force_on_second;    ///< F_s, acting on `second` [N]
     std::vector<double>        twisting_moment;          ///< M_t about the axis first->second, on `second` [N m]
     std::vector<Vec3>          bending_moment_on_second; ///< M_b, on `second` [N m]
@@ -92,6 +124,8 @@ namespace floe::dem
   private:
     /// Keeps bonds kept[0], kept[1], ... in that order and drops the others.
     void keep_only(const std::vector<std::uint32_t> &kept);
+
+    ParallelBondParameters parameters_;
   };
 
   /// The bond law of physics.md section 3 applied to a range of bonds per call; the parameters

@@ -181,7 +181,7 @@ TEST(BondFrequency, TwoEqualSpheresMatchTheClosedForm)
   const BondedLattice pair(chain(2, 1.0));
   ASSERT_EQ(pair.bonds.size(), 1u);
   const double closed_form =
-    std::sqrt(7.0 * pair.bonds.shear_stiffness[0] * pair.particles.inverse_mass[0]);
+    std::sqrt(7.0 * pair.bonds.stiffness(0, pair.particles).shear * pair.particles.inverse_mass[0]);
   EXPECT_NEAR(estimate_bond_frequency(pair.particles, pair.bonds), closed_form, 1e-4 * closed_form);
   EXPECT_NEAR(bond_frequency_bound(pair.particles, pair.bonds), closed_form, 1e-4 * closed_form);
   // The finite differences of the bond law agree with the linearisation (their error 1e-7).
