@@ -14,6 +14,22 @@ namespace floe::dem
     /// Bonds per block of ParallelBondModel::apply().
     constexpr std::size_t block_size = 128;
 
+    /// How many bonds ahead the gather asks for the second particle's motion [-]. The second
+    /// particles of a run of bonds lie up to a lattice column ahead of the first, so the gather
+    /// reads their motion first in the step; perf showed it waiting on those reads. (Measured
+    /// on the bonded sheet: 7.4 M particle-steps/s against 6.9 M without; 16 and 48 bonds
+    /// ahead did the same, and asking for the force and torque too was slower.)
+    constexpr std::size_t prefetch_distance = 48;
+
+    /// Asks the memory system for the position, velocity and angular velocity of particle @p j.
+    inline void
+    prefetch_motion(const ParticleStore &p, const std::uint32_t j)
+    {
+      __builtin_prefetch(p.position[j].data());
+      __builtin_prefetch(p.velocity[j].data());
+      __builtin_prefetch(p.angular_velocity[j].data());
+    }
+
     template <class T>
     using Lanes = T[block_size];
     /// A vector per lane, stored as three lanes of components.
@@ -99,6 +115,8 @@ namespace floe::dem
           {
             const std::uint32_t i = bonds.first[begin + k];
             const std::uint32_t j = bonds.second[begin + k];
+            if (begin + k + prefetch_distance < bonds.size())
+              prefetch_motion(p, bonds.second[begin + k + prefetch_distance]);
             set_lane(separation, k, Vec3(p.position[j] - p.position[i]));
             set_lane(velocity_difference, k, Vec3(p.velocity[j] - p.velocity[i]));
             set_lane(spin_i, k, p.angular_velocity[i]);
