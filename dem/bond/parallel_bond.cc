@@ -238,15 +238,13 @@ namespace floe::dem
           const LaneVec3 rotation_of_j = (spin_j - spin_i) * dt;
 
           // kb_n I = kb_n A Rb^2 / 4 and kb_s J = kb_s A Rb^2 / 2 (A = pi Rb^2, I = pi Rb^4 / 4,
-          // J = pi Rb^4 / 2; physics.md section 3); F_n = kb_n A (d - L) = E A (d / L - 1),
-          // tension > 0.
+          // J = pi Rb^4 / 2; physics.md section 3).
           const BondStiffness stiffness =
             bond_stiffness(material, radius_i, radius_j, inverse_length[k]);
           const double rb_squared   = stiffness.radius * stiffness.radius;
           const double axial        = stiffness.axial;
           const double shear_k      = stiffness.shear;
-          const double normal_force =
-            pi * material.youngs_modulus * rb_squared * (distance * inverse_length[k] - 1.0);
+          const double normal_force = stiffness.normal_force(distance);
           const double twist_angle  = rotation_of_j.dot(normal);
           const LaneVec3 shear = rotate_into_plane(interleaved(shear_force, k), normal) -
                                  shear_k * tangential_part(motion_of_j, normal);
@@ -270,8 +268,8 @@ namespace floe::dem
           set_lane(lanes.torque_on_j, k, torque_on_j + arm_j.cross(shear_on_j) + moment_on_j);
 
           lanes.failure[k] =
-            intact ? failure_state(normal_force, shear, twist, bending, stiffness.radius, tensile_strength,
-                                   shear_strength)
+            intact ? failure_state(normal_force, shear, twist, bending, stiffness.radius,
+                                   tensile_strength, shear_strength)
                    : static_cast<std::int64_t>(BondState::intact);
         }
     }
@@ -376,10 +374,9 @@ namespace floe::dem
     // F_n^2/(2 kn A) + |F_s|^2/(2 ks A) + M_t^2/(2 ks J) + |M_b|^2/(2 kn I)
     const BondStiffness k = bonds.stiffness(b, particles);
     const double rb_squared = k.radius * k.radius;
-    const double stretch =
-      (particles.position[bonds.second[b]] - particles.position[bonds.first[b]]).norm() -
-      1.0 / bonds.inverse_length[b];
-    return 0.5 * k.axial * stretch * stretch +
+    const double normal_force = k.normal_force(
+      (particles.position[bonds.second[b]] - particles.position[bonds.first[b]]).norm());
+    return normal_force * normal_force / (2.0 * k.axial) +
            bonds.shear_force_on_second[b].squaredNorm() / (2.0 * k.shear) +
            bonds.twisting_moment[b] * bonds.twisting_moment[b] / (k.shear * rb_squared) +
            bonds.bending_moment_on_second[b].squaredNorm() / (0.5 * k.axial * rb_squared);

@@ -56,9 +56,17 @@ namespace floe::dem
   /// A bond's cross-section and stiffnesses (physics.md section 3).
   struct BondStiffness
   {
-    double radius; ///< Rb = lambda min(R_i, R_j) [m]
-    double axial;  ///< kb_n A = E pi Rb^2 / L [N/m]
-    double shear;  ///< kb_s A = G pi Rb^2 / L, G = E / (2 (1 + nu)) [N/m]
+    double radius;         ///< Rb = lambda min(R_i, R_j) [m]
+    double youngs_area;    ///< E A = E pi Rb^2 [N]
+    double inverse_length; ///< 1/L [1/m]
+    double axial;          ///< kb_n A = E A / L [N/m]
+    double shear;          ///< kb_s A = G A / L, G = E / (2 (1 + nu)) [N/m]
+
+    /// F_n = kb_n A (d - L) = E A (d / L - 1) at centre distance @p distance [m]; tension > 0 [N].
+    double normal_force(const double distance) const
+    {
+      return youngs_area * (distance * inverse_length - 1.0);
+    }
   };
 
   /// The stiffnesses of a bond of @p parameters between spheres of radii @p radius_i and
@@ -67,9 +75,11 @@ namespace floe::dem
   bond_stiffness(const ParallelBondParameters &parameters, const double radius_i,
                  const double radius_j, const double inverse_length)
   {
-    const double rb    = parameters.radius_ratio * (radius_i < radius_j ? radius_i : radius_j);
-    const double axial = pi * parameters.youngs_modulus * rb * rb * inverse_length;
-    return {rb, axial, axial * (0.5 / (1.0 + parameters.poisson_ratio))};
+    const double rb          = parameters.radius_ratio * (radius_i < radius_j ? radius_i : radius_j);
+    const double youngs_area = pi * parameters.youngs_modulus * rb * rb;
+    const double axial       = youngs_area * inverse_length;
+    return {rb, youngs_area, inverse_length, axial,
+            axial * (0.5 / (1.0 + parameters.poisson_ratio))};
   }
 
   /// The bonds of a scene. Slot indices refer to the ParticleStore; first[k] < second[k] always.

@@ -294,7 +294,9 @@ TEST(ParallelBond, SwappingTheParticlesChangesNoForceOrMoment)
   // torque on each physical particle must agree to rounding.
   std::mt19937 random(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const auto vec = [&](double scale) -> Vec3 { return Vec3(u(random), u(random), u(random)) * scale; };
+  const auto vec = [&](double scale) -> Vec3 {
+    return Vec3(u(random), u(random), u(random)) * scale;
+  };
 
   BondPair forward;
   BondPair swapped;
