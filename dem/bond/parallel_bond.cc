@@ -73,13 +73,13 @@ namespace floe::dem
       a[3 * k + 2] = v.z;
     }
 
-    /// The bond's centre seen from particle i: the middle of the gap between the two surfaces, the
-    /// same point seen from either particle (swap-symmetric).
-    template <class V>
-    inline V
-    centre_arm(const double radius_i, const double radius_j, const double distance, const V &normal)
+    /// The distance from particle i's centre to the bond's centre, along the normal: the middle
+    /// of the gap between the two surfaces, the same point seen from either particle
+    /// (swap-symmetric) [m].
+    inline double
+    centre_distance(const double radius_i, const double radius_j, const double distance)
     {
-      return (radius_i + 0.5 * (distance - radius_i - radius_j)) * normal;
+      return radius_i + 0.5 * (distance - radius_i - radius_j);
     }
 
     /// One block of bonds, bond k of the block in lane k: what the bond law needs of its two
@@ -231,10 +231,11 @@ namespace floe::dem
 
           // The bond, from the relative motion of this step at its centre.
           const bool     intact = lanes.state[k] == static_cast<std::int64_t>(BondState::intact);
-          const LaneVec3 arm_i  = centre_arm(radius_i, radius_j, distance, normal);
-          const LaneVec3 arm_j  = arm_i - separation;
+          // The bond's centre lies at a_i n from i's centre and at a_j n from j's (a_j < 0).
+          const double   arm_i  = centre_distance(radius_i, radius_j, distance);
+          const double   arm_j  = arm_i - distance;
           const LaneVec3 motion_of_j =
-            (velocity_difference + spin_j.cross(arm_j) - spin_i.cross(arm_i)) * dt;
+            (velocity_difference + LaneVec3(arm_j * spin_j - arm_i * spin_i).cross(normal)) * dt;
           const LaneVec3 rotation_of_j = (spin_j - spin_i) * dt;
 
           // kb_n I = kb_n A Rb^2 / 4 and kb_s J = kb_s A Rb^2 / 2 (A = pi Rb^2, I = pi Rb^4 / 4,
@@ -264,8 +265,9 @@ namespace floe::dem
           const LaneVec3 moment_on_j = twist_on_j * normal + bending_on_j;
           const LaneVec3 force_on_j  = shear_on_j - (intact ? normal_force : 0.0) * normal;
           set_lane(lanes.force_on_j, k, force_on_j - contact_force_on_i);
-          set_lane(lanes.torque_on_i, k, torque_on_i - arm_i.cross(shear_on_j) - moment_on_j);
-          set_lane(lanes.torque_on_j, k, torque_on_j + arm_j.cross(shear_on_j) + moment_on_j);
+          const LaneVec3 normal_cross_shear = normal.cross(shear_on_j);
+          set_lane(lanes.torque_on_i, k, torque_on_i - arm_i * normal_cross_shear - moment_on_j);
+          set_lane(lanes.torque_on_j, k, torque_on_j + arm_j * normal_cross_shear + moment_on_j);
 
           lanes.failure[k] =
             intact ? failure_state(normal_force, shear, twist, bending, stiffness.radius,
@@ -341,7 +343,7 @@ namespace floe::dem
     const Vec3   separation = p.position[j] - p.position[i];
     const double distance   = separation.norm();
     const Vec3   centre =
-      p.position[i] + centre_arm<Vec3>(p.radius[i], p.radius[j], distance, separation / distance);
+      p.position[i] + centre_distance(p.radius[i], p.radius[j], distance) / distance * separation;
     bonds.state[b] = mode;
     broken.push_back({p.id[i], p.id[j], time, centre, mode});
     ++p.n_broken_bonds[i];

@@ -36,17 +36,21 @@ namespace floe::dem
                     V                              &torque_on_i,
                     V                              &torque_on_j)
   {
-    const V      arm_i            = (radius_i - 0.5 * overlap) * normal;
-    const V      arm_j            = (radius_j - 0.5 * overlap) * normal;
+    // The contact point lies at a_i n from i's centre and at -a_j n from j's.
+    const double arm_i            = radius_i - 0.5 * overlap;
+    const double arm_j            = radius_j - 0.5 * overlap;
     const double effective_radius = radius_i * radius_j / (radius_i + radius_j);
     const double effective_mass   = 1.0 / (inverse_mass_i + inverse_mass_j);
-    // The velocity of i's contact point minus j's.
-    const V relative_velocity = V(spin_i.cross(arm_i)) + V(spin_j.cross(arm_j)) - velocity_difference;
+    // The velocity of i's contact point minus j's: w_i x a_i n + w_j x a_j n - (v_j - v_i).
+    const V relative_velocity =
+      V(V(arm_i * spin_i + arm_j * spin_j).cross(normal)) - velocity_difference;
     const ContactForceOf<V> f = hertz_mindlin_force(c, overlap, effective_radius, effective_mass,
                                                     normal, relative_velocity, dt, history);
+    // a_i n x F on i; j's arm -a_j n and force -F give a_j n x F.
+    const V normal_cross_force = normal.cross(f.force);
     force_on_i  = f.force;
-    torque_on_i = arm_i.cross(f.force);
-    torque_on_j = arm_j.cross(f.force);
+    torque_on_i = arm_i * normal_cross_force;
+    torque_on_j = arm_j * normal_cross_force;
     if (with_rolling)
       {
         const V rolling = rolling_resistance_torque(c, effective_radius, f.normal_force_magnitude,
