@@ -1,5 +1,13 @@
-# The executable users run. Only cases/ speaks to deal.II's ParameterHandler.
+# The executable users run, and the library of what it does (scenes, parameters, the run loop
+# and its monitors), which the tests link. Only cases/ speaks to deal.II's ParameterHandler.
 find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
-add_executable(floe floe.cc scene.cc)
-target_include_directories(floe PRIVATE ${DEAL_II_INCLUDE_DIRS})
-target_link_libraries(floe PRIVATE floe_coupling floe_dem_vtk ${DEAL_II_LIBRARIES_RELEASE})
+find_package(nlohmann_json 3.9 REQUIRED)
+file(GLOB FLOE_CASES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/parameters/*.cc ${CMAKE_CURRENT_SOURCE_DIR}/monitors/*.cc)
+list(FILTER FLOE_CASES_SOURCES EXCLUDE REGEX "/main\\.cc$")
+add_library(floe_cases ${FLOE_CASES_SOURCES})
+target_include_directories(floe_cases PUBLIC ${PROJECT_SOURCE_DIR} ${DEAL_II_INCLUDE_DIRS})
+target_link_libraries(floe_cases PUBLIC floe_coupling floe_dem_vtk nlohmann_json::nlohmann_json ${DEAL_II_LIBRARIES_RELEASE})
+
+add_executable(floe main.cc)
+target_link_libraries(floe PRIVATE floe_cases)

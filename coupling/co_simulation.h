@@ -1,52 +1,46 @@
 #pragma once
 // The co-simulation loop (architecture.md, coupling): the DEM and the structure exchange loads
 // and motion through the structure's wetted surface, which is the DEM's triangle-mesh wall (the
-// same vertices, in the same order). The structure steps once per window of n DEM steps (n = 1:
-// every step). Serial staggering: at the end of a window the structure advances one window ahead
-// under the window's impulse-conserving average load (the mean of the DEM's vertex loads over
-// its steps), and during the next window the DEM sees the surface at the linear interpolation of
-// the structure's motion between the window's ends. The work of the ice on the structure is
-// measured on both sides: on the DEM side as the sum of vertex load . vertex velocity dt, on the
-// structure side by its integrator; their difference (the lag of one window) is reported. In
-// rigid mode the loop is the DEM alone: the mesh moves with its own prescribed velocity. About
-// every 256 DEM steps the loop checks that it is stable: finite motion, no more energy in the structure
-// than the ice gave it, and the two sides' work agreeing to the lag; otherwise it stops with
-// dem::InstabilityError saying which bound was crossed and what to change.
+// same vertices, in the same order). The loop owns the exchange window: the structure steps once
+// per window of n DEM steps (n = 1: every step), and the loop fixes the structure's time step to
+// the window. Serial staggering: at the end of a window the structure advances one window ahead
+// under the window's mean load (SurfaceMap, conservative), and during the next window the DEM
+// sees the surface at the linear interpolation of the structure's motion between the window's
+// ends (SurfaceMap, consistent). The interface's energy is accounted on both sides
+// (InterfaceAccount), which about every 256 DEM steps also checks that the run is stable.
+// A rigid structure (or an STL surface, which has none) makes the loop the DEM alone: the mesh
+// moves with its own prescribed velocity and nothing calls the structure.
+//
+// Call order: construct after dem::System::initialize() (the DEM's time step is then fixed), then
+// step() for each DEM step; archive_state() with each checkpoint.
+#include "coupling/coupling_parameters.h"
+#include "coupling/interface_energy.h"
+#include "coupling/surface_map.h"
 #include "dem/checkpoint.h"
 #include "dem/system.h"
 #include "structure/structure_model.h"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
+
+namespace dealii
+{
+  class TimerOutput;
+}
 
 namespace floe::coupling
 {
-  /// Where the time went [s].
-  struct CouplingTimes
-  {
-    double dem = 0.0, mapping = 0.0, structure = 0.0;
-  };
-
-  /// The energy accounts of the interface and the structure [J].
-  struct InterfaceEnergy
-  {
-    double work_by_ice_dem_side       = 0.0; ///< sum F_v . v_v dt over the DEM steps
-    double work_by_ice_structure_side = 0.0; ///< the structure integrator's work of the loads
-    double structure_kinetic          = 0.0;
-    double structure_strain           = 0.0;
-    /// work on the structure - its energy now: Rayleigh damping and numerical dissipation.
-    double structure_dissipated = 0.0;
-    double mismatch() const { return work_by_ice_dem_side - work_by_ice_structure_side; }
-  };
-
   class CoSimulation
   {
   public:
     /// @p system holds the structure's surface as its wall @p wall_index (a TriangleMeshWall
-    /// with the structure's surface vertices). The structure's time step must be
-    /// @p steps_per_exchange DEM steps.
-    CoSimulation(dem::System &system, std::size_t wall_index, structure::Structure &structure,
-                 unsigned int steps_per_exchange);
+    /// with the structure's surface vertices). @p structure: the structure behind that wall, or
+    /// nullptr for a rigid surface without one; an elastic or modal structure gets its time step
+    /// here (steps per exchange x the DEM's), so it must not have one yet. The phases' wall time
+    /// goes to @p timer's sections "DEM", "mapping" and "structure".
+    CoSimulation(dem::System &system, std::size_t wall_index, structure::Structure *structure,
+                 const CouplingParameters &parameters, dealii::TimerOutput &timer);
 
     /// One DEM step, and a structural step where a window ends.
     void step();
@@ -55,28 +49,29 @@ namespace floe::coupling
     /// state goes through dem::System::save_state()/load_state().
     void archive_state(dem::StateArchive &archive);
 
-    unsigned int          steps_per_exchange() const { return steps_per_exchange_; }
-    const CouplingTimes  &times() const { return times_; }
-    InterfaceEnergy       energy() const;
+    /// Whether a structure moves with the ice (elastic or modal); false: the DEM alone.
+    bool flexible() const { return structure_ != nullptr; }
+    unsigned int steps_per_exchange() const { return parameters_.steps_per_exchange; }
+    /// The interface's energy account; zero when not flexible().
+    InterfaceEnergy              energy() const;
     const dem::TriangleMeshWall &wall() const;
 
   private:
     static constexpr unsigned int stability_check_steps = 256; ///< DEM steps between checks
-    static constexpr double       energy_floor             = 1e-2; ///< [J], below which nothing is judged
 
     dem::TriangleMeshWall &mutable_wall();
-    void                   advance_structure();
-    void                   check_stability() const;
+    void                   step_flexible();
+    void                   advance_structure(const std::vector<dem::Vec3> &load);
 
-    dem::System          &system_;
-    std::size_t           wall_index_;
-    structure::Structure &structure_;
-    unsigned int          steps_per_exchange_, step_in_window_ = 0;
-    unsigned long         n_exchanges_ = 0;
-    std::vector<dem::Vec3> rest_, positions_, velocities_, load_sum_, average_load_;
-    /// The surface motion at the window's start (0) and end (1): displacement and velocity.
-    std::vector<dem::Vec3> displacement_0_, velocity_0_, displacement_1_, velocity_1_;
-    double                 work_dem_side_ = 0.0;
-    CouplingTimes          times_;
+    dem::System               &system_;
+    std::size_t                wall_index_;
+    structure::Structure      *structure_; ///< the flexible structure, or nullptr
+    CouplingParameters         parameters_;
+    dealii::TimerOutput       &timer_;
+    std::optional<SurfaceMap>  map_;
+    InterfaceAccount           account_;
+    unsigned int               step_in_window_ = 0;
+    unsigned long              n_exchanges_    = 0;
+    std::vector<dem::Vec3>     positions_, velocities_, displacement_, velocity_;
   };
 } // namespace floe::coupling

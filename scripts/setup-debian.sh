@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(cmake g++ make ccache libeigen3-dev libgtest-dev libvtk9-dev libdeal.ii-dev libsuitesparse-dev)
+packages=(cmake g++ make ccache libeigen3-dev libgtest-dev libvtk9-dev libdeal.ii-dev libsuitesparse-dev
+          nlohmann-json3-dev jq)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

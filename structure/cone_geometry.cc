@@ -1,16 +1,12 @@
 #include "structure/cone_geometry.h"
 
-#include "dem/input_error.h"
+#include "structure/parameter_error.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace floe::structure
 {
-  using dem::Bound;
-  using dem::require_in_range;
-  using dem::require_non_negative;
-  using dem::require_positive;
 
   namespace
   {
@@ -20,16 +16,13 @@ namespace floe::structure
   void
   ConeGeometry::check() const
   {
-    require_in_range("Structure/cone angle", cone_angle_degrees, "degrees", 0.0, Bound::open, 90.0,
-                     Bound::open);
-    require_positive("Structure/waterline diameter", waterline_diameter, "m");
-    require_positive("Structure/neck depth", neck_depth, "m");
-    require_non_negative("Structure/height above waterline", height_above_waterline, "m");
+    check_parameter("Structure/cone angle", cone_angle_degrees, "degrees", {0.0, false, 90.0, false});
+    check_parameter("Structure/waterline diameter", waterline_diameter, "m", ValidRange::positive());
+    check_parameter("Structure/neck depth", neck_depth, "m", ValidRange::positive());
+    check_parameter("Structure/height above waterline", height_above_waterline, "m", ValidRange::non_negative());
     const double max_neck = 0.5 * waterline_diameter * std::tan(cone_angle_degrees * pi / 180.0);
-    require_in_range("Structure/neck depth", neck_depth, "m (the cone must not close before the neck)",
-                     0.0, Bound::open, max_neck, Bound::open);
-    require_in_range("Structure/shaft depth", shaft_depth, "m (below the neck)", neck_depth,
-                     Bound::open, HUGE_VAL, Bound::open);
+    check_parameter("Structure/neck depth", neck_depth, "m (the cone must not close before the neck)", {0.0, false, max_neck, false});
+    check_parameter("Structure/shaft depth", shaft_depth, "m (below the neck)", {neck_depth, false, HUGE_VAL, false});
   }
 
   double

@@ -17,7 +17,7 @@ namespace floe::structure
     double shaft_depth            = 0.50;  ///< the shaft's bottom below the waterline [m], > neck_depth
     Eigen::Vector2d centre        = Eigen::Vector2d::Zero(); ///< axis position (x, y) [m]
 
-    /// Throws floe::dem::InputError naming the parameter for impossible geometry.
+    /// Throws ParameterError (parameter_error.h) naming the parameter for impossible geometry.
     void check() const;
 
     double neck_diameter() const; ///< waterline diameter - 2 neck_depth / tan(angle) [m]

@@ -1,6 +1,6 @@
 #include "structure/modal.h"
 
-#include "dem/input_error.h"
+#include "structure/parameter_error.h"
 #include "structure/sparse_cholesky.h"
 
 #include <deal.II/lac/arpack_solver.h>
@@ -28,7 +28,7 @@ namespace floe::structure
   compute_modes(const ElasticModel &model, const unsigned int n_modes)
   {
     if (n_modes + 2 >= model.n_dofs())
-      throw dem::InputError("parameter 'Structure/modes' = " + std::to_string(n_modes) +
+      throw ParameterError("parameter 'Structure/modes' = " + std::to_string(n_modes) +
                             " needs a finer mesh (the model has " + std::to_string(model.n_dofs()) +
                             " degrees of freedom)");
     const SparseCholesky inverse(model.stiffness_matrix()); // shift-invert about 0

@@ -1,6 +1,6 @@
 #include "structure/structure_model.h"
 
-#include "dem/input_error.h"
+#include "structure/parameter_error.h"
 
 #include "structure/elastic_model.h"
 #include "structure/modal.h"
@@ -40,7 +40,7 @@ namespace floe::structure
   {
     if (time_step_ > 0.0)
       throw std::logic_error("the structure's time step is set once");
-    dem::require_positive("structure time step", time_step, "s");
+    check_parameter("structure time step", time_step, "s", ValidRange::positive());
     time_step_ = time_step;
   }
 
@@ -74,15 +74,14 @@ namespace floe::structure
   void
   Structure::advance(const std::vector<Eigen::Vector3d> &)
   {
-    require_time_step();
-    time_ += time_step_;
+    throw std::logic_error("a rigid structure does not advance: the coupling steps the DEM alone");
   }
 
   void
   Structure::surface_motion(std::vector<Eigen::Vector3d> &displacement, std::vector<Eigen::Vector3d> &velocity) const
   {
-    displacement.assign(surface_vertices().size(), rigid_velocity_ * time_);
-    velocity.assign(surface_vertices().size(), rigid_velocity_);
+    displacement.assign(surface_vertices().size(), Eigen::Vector3d::Zero());
+    velocity.assign(surface_vertices().size(), Eigen::Vector3d::Zero());
   }
 
   bool
@@ -364,7 +363,7 @@ namespace floe::structure
   } // namespace
 
   std::unique_ptr<Structure>
-  Structure::make(const StructureParameters &parameters, const Eigen::Vector3d &rigid_velocity)
+  Structure::make(const StructureParameters &parameters)
   {
     parameters.check();
     switch (parameters.mode)
@@ -376,8 +375,6 @@ namespace floe::structure
         case StructureMode::rigid:
           break;
       }
-    std::unique_ptr<Structure> rigid(new Structure(StructureMode::rigid, parameters));
-    rigid->rigid_velocity_ = rigid_velocity;
-    return rigid;
+    return std::unique_ptr<Structure>(new Structure(StructureMode::rigid, parameters));
   }
 } // namespace floe::structure

@@ -2,9 +2,9 @@
 // The structure as the coupling sees it: a wetted surface (a triangle mesh in the rest
 // configuration) that takes loads at its vertices and returns the vertices' motion, in one of
 // three modes behind one interface. `rigid` builds the cone's mesh and surface only, no
-// finite-element system (the study's set-up; it may move with a prescribed velocity); `elastic`
-// is the full FE model integrated by HHT-alpha / Newmark; `modal` keeps the FE model's first
-// modes. This header speaks Eigen only, so that its users compile without deal.II.
+// finite-element system, and never advances: the coupling steps the DEM alone (the study's
+// set-up), and a prescribed motion of the surface is the DEM wall's own. `elastic` is the full
+// FE model integrated by HHT-alpha / Newmark; `modal` keeps the FE model's first modes. This header speaks Eigen only, so that its users compile without deal.II.
 #include "structure/structure_parameters.h"
 
 #include <Eigen/Core>
@@ -38,11 +38,9 @@ namespace floe::structure
   public:
     using Triangle = std::array<std::uint32_t, 3>;
 
-    /// Builds the structure of @p parameters (checked first: throws dem::InputError): the mesh
+    /// Builds the structure of @p parameters (checked first: throws ParameterError): the mesh
     /// and surface, and for elastic and modal the FE system and its modes.
-    /// @p rigid_velocity: the rigid mode's prescribed motion [m/s].
-    static std::unique_ptr<Structure> make(const StructureParameters &parameters,
-                                           const Eigen::Vector3d &rigid_velocity = Eigen::Vector3d::Zero());
+    static std::unique_ptr<Structure> make(const StructureParameters &parameters);
     virtual ~Structure();
 
     /// Fixes the structural time step [s] (elastic: factorizes the effective matrix for it);
@@ -61,9 +59,10 @@ namespace floe::structure
     /// each surface vertex), the load of the step: the modal model holds it constant over the
     /// step; Newmark / HHT take it as the load at the step's end (trapezoidal in time with the
     /// previous step's).
+    /// A rigid structure throws std::logic_error: nothing advances it.
     virtual void advance(const std::vector<Eigen::Vector3d> &vertex_loads);
 
-    /// The surface vertices' displacement [m] and velocity [m/s] now.
+    /// The surface vertices' displacement [m] and velocity [m/s] now (rigid: zero).
     virtual void surface_motion(std::vector<Eigen::Vector3d> &displacement,
                                 std::vector<Eigen::Vector3d> &velocity) const;
 
@@ -91,6 +90,5 @@ namespace floe::structure
     StructureMode             mode_;
     double                    time_step_ = 0.0, time_ = 0.0;
     std::unique_ptr<Geometry> geometry_;
-    Eigen::Vector3d           rigid_velocity_ = Eigen::Vector3d::Zero();
   };
 } // namespace floe::structure

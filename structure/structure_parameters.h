@@ -43,7 +43,7 @@ namespace floe::structure
   /// Rayleigh damping C = a M + b K fitted to two damping ratios at two frequencies.
   struct RayleighDamping
   {
-    double ratio_1 = 0.0, ratio_2 = 0.0;         ///< zeta at f_1 and f_2 [-], in [0, 1)
+    double ratio_1 = 0.02, ratio_2 = 0.02;       ///< zeta at f_1 and f_2 [-], in [0, 1)
     double frequency_1 = 0.0, frequency_2 = 0.0; ///< [Hz]; 0: the first / second natural frequency
 
     /// a [1/s] and b [s] for the given frequencies [Hz] (both > 0 and distinct, or equal ratios).
@@ -70,7 +70,7 @@ namespace floe::structure
     TimeIntegration integration;
     unsigned int    n_modes = 6; ///< natural modes computed (and kept by the modal model)
 
-    /// Throws dem::InputError naming the parameter (under @p section) for impossible values.
+    /// Throws ParameterError naming the parameter (under @p section) for impossible values.
     void check(const std::string &section = "Structure") const;
   };
 } // namespace floe::structure

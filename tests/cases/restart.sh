@@ -12,7 +12,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "Run/threads=1"
           --set "Ice/width=0.3" --set "Ice/length=0.2" --set "Structure/mode=elastic"
-          --set "Structure/steps per exchange=3" --set "Run/progress interval=1000")
+          --set "Coupling/steps per exchange=3" --set "Run/progress interval=1000")
 
 "$floe" run "$scene" "${settings[@]}" -o "$work/whole" > /dev/null || { echo "the uninterrupted run failed"; exit 1; }
 

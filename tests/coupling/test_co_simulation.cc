@@ -4,6 +4,9 @@
 // stiff elastic structure converging to the rigid one, and exchange every n steps converging to
 // exchange every step.
 #include "coupling/co_simulation.h"
+#include "coupling/structure_wall.h"
+
+#include <deal.II/base/timer.h>
 
 #include <gtest/gtest.h>
 
@@ -35,6 +38,7 @@ namespace
     p.surface_subdivisions    = 3;
     p.n_modes                 = 6;
     p.material.youngs_modulus = youngs_modulus; // a model material: the cone gives way visibly
+    p.damping.ratio_1 = p.damping.ratio_2 = 0.0; // undamped: the structure keeps what it is given
     return p;
   }
 
@@ -42,7 +46,6 @@ namespace
   throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange)
   {
     const auto cone = structure::Structure::make(p);
-    cone->set_time_step(steps_per_exchange * dt);
     dem::ParticleStore particles;
     // At the waterline, 1 mm off the 55-degree wall along its normal.
     const double slope = p.cone.cone_angle_degrees * M_PI / 180.0;
@@ -54,13 +57,14 @@ namespace
     parameters.time_step = dt;
     const dem::Material ice{"ice", 1.0e8, 0.3, 900.0};
     dem::System system(std::move(particles), dem::MaterialTable({ice}, {1.0, 0.0, 0.0}), parameters);
-    dem::TriangleMeshWallParameters wall;
-    wall.vertices.assign(cone->surface_vertices().begin(), cone->surface_vertices().end());
-    wall.triangles   = cone->surface_triangles();
-    wall.interaction = {1.0, 0.0, 0.0}; // elastic, frictionless: the interface's energy is exact
-    system.add_wall(dem::TriangleMeshWall(wall));
+    // Elastic, frictionless: the interface's energy is exact.
+    system.add_wall(dem::TriangleMeshWall(coupling::structure_wall(
+      {cone->surface_vertices().begin(), cone->surface_vertices().end()}, cone->surface_triangles(),
+      structure::ElasticMaterial{}, // steel, the wall's contact stiffness whatever the cone's modulus
+      {1.0, 0.0, 0.0}, Vec3::Zero())));
     system.initialize();
-    coupling::CoSimulation loop(system, 0, *cone, steps_per_exchange);
+    dealii::TimerOutput    timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+    coupling::CoSimulation loop(system, 0, cone.get(), {steps_per_exchange}, timer);
 
     const double mass = system.particles().mass[0];
     Vec3 impulse = Vec3::Zero();

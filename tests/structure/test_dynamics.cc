@@ -135,6 +135,7 @@ TEST(Newmark, FreeDecayRecoversTheRayleighDampingRatio)
 TEST(ModalModel, MatchesTheFullModelUnderALowFrequencyLoadAndConvergesWithTheModes)
 {
   StructureParameters p; // the study's cone in steel, clamped at the foundation
+  p.damping.ratio_1 = p.damping.ratio_2 = 0.0;
   p.n_modes = 2;
   p.mode    = StructureMode::elastic;
   const double dt = 5e-5;

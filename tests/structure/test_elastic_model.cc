@@ -177,16 +177,17 @@ TEST(RigidStructure, BuildsNoFiniteElementSystem)
 {
   StructureParameters p;
   p.mode = StructureMode::rigid;
-  const auto rigid = Structure::make(p, Eigen::Vector3d(0.01, 0, 0));
-  rigid->set_time_step(1e-5);
+  const auto rigid = Structure::make(p);
   EXPECT_EQ(rigid->cost().dofs, 0u);
   EXPECT_TRUE(rigid->natural_frequencies().empty());
   EXPECT_FALSE(rigid->write_vtu("unused.vtu"));
   EXPECT_GT(rigid->surface_triangles().size(), 10000u);
-  // It moves with the prescribed velocity.
-  rigid->advance(std::vector<Eigen::Vector3d>(rigid->surface_vertices().size(), Eigen::Vector3d::Zero()));
+  // Nothing advances it: a prescribed motion is the DEM wall's own.
+  EXPECT_THROW(rigid->advance(std::vector<Eigen::Vector3d>(rigid->surface_vertices().size(),
+                                                           Eigen::Vector3d::Zero())),
+               std::logic_error);
   std::vector<Eigen::Vector3d> d, v;
   rigid->surface_motion(d, v);
-  EXPECT_DOUBLE_EQ(d[0].x(), 0.01 * 1e-5);
-  EXPECT_DOUBLE_EQ(v[5].x(), 0.01);
+  EXPECT_EQ(d[0], Eigen::Vector3d::Zero());
+  EXPECT_EQ(v[5], Eigen::Vector3d::Zero());
 }

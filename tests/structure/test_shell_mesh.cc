@@ -116,7 +116,7 @@ TEST(StructureParameters, ImpossibleGeometryIsRefusedByName)
       {
         p.check();
       }
-    catch (const floe::dem::InputError &e)
+    catch (const floe::structure::ParameterError &e)
       {
         return std::string(e.what());
       }

@@ -1,0 +1,60 @@
+#include "cases/command_line.h"
+
+#include "dem/input_error.h"
+
+#include <filesystem>
+
+namespace floe::cases
+{
+  namespace
+  {
+    const std::string usage = "usage: floe run|check SCENE.prm [--set section/key=value ...] [-o DIR]"
+                              " | floe run --restart DIR [--set \"Run/end time=T\"]";
+
+    /// The options after the scene (or the restart's folder), from argv[@p first].
+    void
+    parse_options(int argc, char **argv, const int first, CommandLine &c)
+    {
+      for (int k = first; k < argc; ++k)
+        {
+          const std::string option = argv[k];
+          if (k + 1 >= argc)
+            throw dem::InputError("option '" + option + "' needs a value; " + usage);
+          if (option == "--set")
+            c.overrides.push_back(argv[++k]);
+          else if (option == "-o" && !c.restart)
+            c.output = argv[++k];
+          else
+            throw dem::InputError("unknown option '" + option + "'; " + usage);
+        }
+    }
+  } // namespace
+
+  CommandLine
+  parse_command_line(int argc, char **argv)
+  {
+    if (argc < 3)
+      throw dem::InputError(usage);
+    CommandLine c{argv[1], argv[2], "", {}};
+    if (c.command != "run" && c.command != "check")
+      throw dem::InputError("unknown command '" + c.command + "'; " + usage);
+    int first_option = 3;
+    if (c.scene_file == "--restart")
+      {
+        if (argc < 4 || c.command != "run")
+          throw dem::InputError(usage);
+        c.restart    = true;
+        c.output     = argv[3];
+        c.scene_file = (std::filesystem::path(c.output) / "scene.prm").string();
+        first_option = 4;
+      }
+    parse_options(argc, argv, first_option, c);
+    for (const std::string &o : c.overrides)
+      if (c.restart && o.rfind("Run/", 0) != 0)
+        throw dem::InputError("override '" + o + "': a restart continues the run's own scene; only Run/... "
+                              "(the end time, output intervals) may change");
+    if (c.output.empty())
+      c.output = "out/" + std::filesystem::path(c.scene_file).stem().string();
+    return c;
+  }
+} // namespace floe::cases

@@ -1,0 +1,62 @@
+// floe: runs a scene of level ice drifting against the cone (rigid, elastic or modal) and writes
+// what users read (README: "Running a scene").
+//
+//   floe run   SCENE.prm [--set section/key=value ...] [-o DIR]
+//   floe run   --restart DIR [--set "Run/end time=T"]
+//   floe check SCENE.prm [--set section/key=value ...]
+//
+// Exit status: 0 done; 1 an error of the program or the machine (a file that cannot be
+// written); 2 an input error (nothing written); 3 the run became unstable (what it wrote is
+// kept); 128 + the signal when interrupted (a checkpoint written).
+#include "cases/command_line.h"
+#include "cases/run.h"
+#include "dem/input_error.h"
+#include "structure/parameter_error.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <omp.h>
+
+#include <iostream>
+
+using namespace floe;
+
+namespace
+{
+  int
+  check_or_run(const cases::CommandLine &c)
+  {
+    dealii::ParameterHandler prm;
+    const cases::Scene scene = cases::Scene::read(c.scene_file, c.overrides, prm);
+    if (scene.run.threads > 0)
+      omp_set_num_threads(scene.run.threads);
+    cases::Run run(scene, prm, {c.scene_file, c.output, c.restart});
+    run.print_plan();
+    return c.command == "check" ? 0 : run.run();
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1); // Trilinos, for the structure
+  try
+    {
+      return check_or_run(cases::parse_command_line(argc, argv));
+    }
+  catch (const dem::InputError &e)
+    {
+      std::cerr << "floe: input error: " << e.what() << '\n';
+      return 2;
+    }
+  catch (const structure::ParameterError &e)
+    {
+      std::cerr << "floe: input error: " << e.what() << '\n';
+      return 2;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "floe: error: " << e.what() << '\n';
+      return 1;
+    }
+}

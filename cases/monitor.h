@@ -1,0 +1,54 @@
+#pragma once
+// What the run loop samples after every step: the force and response series, the VTK frames,
+// the checkpoints, the progress lines, the particle-through-the-cone check, and (from the next
+// issues) the analysis. Each is a small class behind this one interface, in this call order:
+//   start()                    once, at t = 0 of a new run (not after a restart)
+//   sample()                   after every DEM step; it acts when its own interval says so
+//   archive_state(archive)     with every checkpoint: writes, or reads on a restart (after
+//                              construction, before the first sample)
+//   flush()                    before a checkpoint is written, so that what it counts is on disk
+//   finish(summary)            once, at the end (done, interrupted or unstable): flushes and adds
+//                              what it measured to summary.json
+// A monitor sees the run through the references it was built with; sample() may throw
+// dem::InstabilityError to stop the run.
+#include "dem/checkpoint.h"
+
+#include <nlohmann/json.hpp>
+
+namespace floe::cases
+{
+  class Monitor
+  {
+  public:
+    virtual ~Monitor() = default;
+    virtual void start() {}
+    virtual void sample() = 0;
+    virtual void archive_state(dem::StateArchive &) {}
+    virtual void flush() {}
+    virtual void finish(nlohmann::ordered_json &) {}
+  };
+
+  /// The simulated times at which a monitor acts: every period [s], the first at @p first [s].
+  /// Its next time goes through the checkpoint with its monitor.
+  class SampleTimes
+  {
+  public:
+    SampleTimes(double period, double first) : period_(period), next_(first) {}
+
+    /// Whether @p time [s] has reached the next sample time (to a picosecond of rounding); if so,
+    /// the next one is a period later.
+    bool
+    due(const double time)
+    {
+      if (period_ <= 0.0 || time < next_ - 1e-12)
+        return false;
+      next_ += period_;
+      return true;
+    }
+
+    void archive_state(dem::StateArchive &archive) { archive(next_); }
+
+  private:
+    double period_, next_;
+  };
+} // namespace floe::cases

@@ -1,0 +1,43 @@
+#include "cases/monitors/progress.h"
+
+#include <cstdio>
+
+namespace floe::cases
+{
+  Progress::Progress(const Simulation &simulation, const double end_time, const double interval_seconds)
+    : simulation_(simulation)
+    , end_time_(end_time)
+    , interval_seconds_(interval_seconds)
+  {}
+
+  void
+  Progress::sample()
+  {
+    const Clock::time_point now = Clock::now();
+    if (!started_)
+      {
+        // The first step of this process: a restart counts its speed from here.
+        started_ = true, start_ = last_ = now;
+        first_step_ = simulation_.system->n_steps();
+      }
+    if (std::chrono::duration<double>(now - last_).count() <= interval_seconds_)
+      return;
+    last_ = now;
+    print(now);
+  }
+
+  void
+  Progress::print(const Clock::time_point now) const
+  {
+    const dem::System &system  = *simulation_.system;
+    const double       seconds = std::chrono::duration<double>(now - start_).count();
+    const double       n       = static_cast<double>(system.particles().size());
+    const double       rate    = n * static_cast<double>(system.n_steps() - first_step_) / seconds;
+    std::printf("t = %.4f s (%.1f %%), step %llu, %.3g particle-steps/s, broken bonds %zu, lost %zu, about %.0f s "
+                "left\n",
+                system.time(), 100 * system.time() / end_time_, static_cast<unsigned long long>(system.n_steps()),
+                rate, system.broken_bonds().size(), system.n_lost_particles(),
+                (end_time_ - system.time()) / system.time_step() * n / rate);
+    std::fflush(stdout);
+  }
+} // namespace floe::cases

@@ -1,0 +1,31 @@
+#pragma once
+// The progress line of a long run, every Run/progress interval of wall time: simulated time and
+// its share of the end time, the step, particle-steps per second since this process started,
+// broken bonds, lost particles and the wall time left at that speed.
+#include "cases/monitor.h"
+#include "cases/simulation.h"
+
+#include <chrono>
+#include <cstdint>
+
+namespace floe::cases
+{
+  class Progress : public Monitor
+  {
+  public:
+    Progress(const Simulation &simulation, double end_time, double interval_seconds);
+
+    void sample() override;
+
+  private:
+    using Clock = std::chrono::steady_clock;
+
+    void print(Clock::time_point now) const;
+
+    const Simulation &simulation_;
+    double            end_time_, interval_seconds_;
+    bool              started_ = false;
+    Clock::time_point start_, last_;
+    std::uint64_t     first_step_ = 0;
+  };
+} // namespace floe::cases

@@ -1,0 +1,108 @@
+#include "cases/monitors/run_summary.h"
+
+#include <deal.II/base/config.h>
+
+#include <cstdio>
+
+namespace floe::cases
+{
+  using nlohmann::ordered_json;
+
+  RunSummary::RunSummary(const Simulation &simulation, const RunClock &clock, std::string scene_file)
+    : simulation_(simulation)
+    , clock_(clock)
+    , scene_file_(std::move(scene_file))
+  {}
+
+  void
+  RunSummary::finish(ordered_json &summary)
+  {
+    const dem::System &system = *simulation_.system;
+    const double       wall   = clock_.total_seconds();
+    summary["scene"]           = scene_file_;
+    summary["parameters_file"] = "scene.prm";
+    summary["version"]         = std::string("floe 0.3.0, deal.II ") + DEAL_II_PACKAGE_VERSION;
+    summary["sign_convention"] = "force on the structure, global frame: +x the drift direction, +z up (a "
+                                 "downward-breaking cone is pushed up: Fz > 0)";
+    summary["moment_reference_point_m"] = {0.0, 0.0, 0.0};
+    summary["moment_reference"]         = "the global origin: the cone's axis at the waterline";
+    summary["particles"]                 = system.particles().size();
+    summary["bonds_initial"]             = system.n_bonds_initial();
+    summary["bonds_broken"]              = system.broken_bonds().size();
+    summary["steps"]                     = system.n_steps();
+    summary["dt"]                        = system.time_step();
+    summary["simulated_time"]            = system.time();
+    summary["wall_seconds"]              = wall;
+    summary["particle_steps_per_second"] = static_cast<double>(system.particles().size()) * system.n_steps() / wall;
+    summary["lost_particles"]            = system.n_lost_particles();
+    summary["energy"]                    = energy();
+    summary["structure"]                 = structure();
+    ordered_json split{{"dem", 0.0}, {"mapping", 0.0}, {"structure", 0.0}, {"output", 0.0}};
+    for (const auto &[phase, seconds] : clock_.phase_seconds())
+      split[phase == "DEM" ? "dem" : phase] = seconds;
+    summary["time_split_s"] = split;
+  }
+
+  ordered_json
+  RunSummary::energy() const
+  {
+    const dem::Energy ice = simulation_.system->energy();
+    ordered_json      e{{"ice_kinetic_J", ice.translational + ice.rotational},
+                   {"ice_bond_strain_J", ice.bond},
+                   {"ice_contact_J", ice.contact}};
+    if (!simulation_.loop->flexible())
+      return e;
+    const coupling::InterfaceEnergy i = simulation_.loop->energy();
+    e["work_by_ice_on_structure_dem_side_J"]       = i.work_by_ice_dem_side;
+    e["work_by_ice_on_structure_structure_side_J"] = i.work_by_ice_structure_side;
+    e["interface_work_mismatch_J"]                 = i.mismatch();
+    e["structure_kinetic_J"]                       = i.structure_kinetic;
+    e["structure_strain_J"]                        = i.structure_strain;
+    e["structure_dissipated_J"]                    = i.structure_dissipated;
+    e["balance"] = "work on the structure = its kinetic + strain energy + what damping dissipated; the mismatch "
+                   "is the interface's lag of one exchange";
+    return e;
+  }
+
+  ordered_json
+  RunSummary::structure() const
+  {
+    const structure::Structure *s = simulation_.structure.get();
+    if (!s)
+      return {{"mode", "rigid"}, {"surface", "stl"}};
+    const structure::StructureCost cost = s->cost();
+    return {{"mode", structure::to_string(s->mode())},
+            {"fe_cells", s->n_fe_cells()},
+            {"dofs", cost.dofs},
+            {"steps_per_exchange", simulation_.loop->steps_per_exchange()},
+            {"assembly_s", cost.assembly},
+            {"factorization_s", cost.factorization},
+            {"modes_s", cost.modes},
+            {"natural_frequencies_hz", s->natural_frequencies()}};
+  }
+
+  void
+  RunSummary::print(const ordered_json &summary, const std::string &status, const std::string &folder)
+  {
+    const auto number = [&](const ordered_json &j, const char *key) { return j.value(key, 0.0); };
+    std::printf("%s: %llu steps, %.4g s simulated in %.1f s wall (%.3g particle-steps/s); %zu bonds broken, %zu "
+                "particles lost; output in %s\n",
+                status.c_str(), summary["steps"].get<unsigned long long>(), number(summary, "simulated_time"),
+                number(summary, "wall_seconds"), number(summary, "particle_steps_per_second"),
+                summary["bonds_broken"].get<std::size_t>(), summary["lost_particles"].get<std::size_t>(),
+                folder.c_str());
+    const ordered_json &fx = summary["forces"]["Fx"], &fz = summary["forces"]["Fz"];
+    std::printf("force on the structure [N]: Fx max %.3f mean %.3f std %.3f; Fz max %.3f mean %.3f\n",
+                number(fx, "max"), number(fx, "mean"), number(fx, "std"), number(fz, "max"), number(fz, "mean"));
+    const ordered_json &t = summary["time_split_s"];
+    std::printf("time [s]: DEM %.2f, mapping %.2f, structure %.2f, output %.2f, total %.2f\n", number(t, "dem"),
+                number(t, "mapping"), number(t, "structure"), number(t, "output"), number(summary, "wall_seconds"));
+    const ordered_json &e = summary["energy"];
+    if (!e.contains("structure_kinetic_J"))
+      return;
+    std::printf("energy [J]: work by the ice on the structure %.4g (DEM side) / %.4g (structure side), structure "
+                "kinetic %.4g + strain %.4g, dissipated %.4g\n",
+                number(e, "work_by_ice_on_structure_dem_side_J"), number(e, "work_by_ice_on_structure_structure_side_J"),
+                number(e, "structure_kinetic_J"), number(e, "structure_strain_J"), number(e, "structure_dissipated_J"));
+  }
+} // namespace floe::cases

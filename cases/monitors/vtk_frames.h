@@ -1,0 +1,39 @@
+#pragma once
+// The VTK series for ParaView, a frame every Run/frame interval from t = 0: particles.pvd (the
+// ice with its bonds), surface.pvd (the structure's wetted surface as the DEM sees it, with force
+// and pressure per triangle) and, for an elastic or modal structure, structure.pvd (the FE model
+// with displacement, velocity and von Mises stress) and modes.vtu (the natural mode shapes,
+// written once). Each .pvd is rewritten after each frame, so it is whole whenever it is opened.
+#include "cases/monitor.h"
+#include "cases/simulation.h"
+#include "dem/output/vtk_writer.h"
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace floe::cases
+{
+  class VtkFrames : public Monitor
+  {
+  public:
+    VtkFrames(const Simulation &simulation, const std::filesystem::path &folder, double interval);
+
+    void start() override { write_frame(); }
+    void sample() override;
+    void archive_state(dem::StateArchive &archive) override;
+
+  private:
+    using FrameList = std::vector<std::pair<double, std::string>>; ///< (time [s], file)
+
+    void write_frame();
+    void write_structure_frame(double time);
+
+    const Simulation     &simulation_;
+    std::filesystem::path folder_;
+    SampleTimes           times_;
+    dem::VtkSeriesWriter  particles_, surface_;
+    FrameList             structure_frames_; ///< deal.II's .vtu files of the FE model
+  };
+} // namespace floe::cases

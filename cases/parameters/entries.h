@@ -1,0 +1,24 @@
+#pragma once
+// What the parameter topics share (the step-44 idiom: one struct per topic, declare() and
+// parse()): a default written so that it reads back to the same double, and the entries of a
+// material and of an interaction, which the ice and the structure both declare. Only cases/
+// speaks to deal.II's ParameterHandler; the solvers receive plain structs.
+#include "dem/material.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <string>
+
+namespace floe::cases
+{
+  /// @p x as the shortest text that reads back to the same double ("0.0123", "2e+11").
+  std::string default_text(double x);
+
+  /// "youngs modulus", "poisson ratio", "density", with @p defaults' values.
+  void declare_material(dealii::ParameterHandler &prm, const dem::Material &defaults);
+  void parse_material(dealii::ParameterHandler &prm, dem::Material &material);
+
+  /// "restitution", "friction", "rolling friction", with @p defaults' values.
+  void declare_interaction(dealii::ParameterHandler &prm, const dem::InteractionProperties &defaults);
+  void parse_interaction(dealii::ParameterHandler &prm, dem::InteractionProperties &interaction);
+} // namespace floe::cases

@@ -1,0 +1,21 @@
+#pragma once
+// Run control (section "Run"): how long, which step, how often each output is written, and on
+// how many threads.
+#include <deal.II/base/parameter_handler.h>
+
+namespace floe::cases
+{
+  struct RunParameters
+  {
+    double       end_time            = 0.5;  ///< simulated time [s]
+    double       time_step           = 0.0;  ///< [s]; 0 picks the recommended step
+    double       frame_interval      = 0.02; ///< between VTK frames [s]
+    double       force_interval      = 2e-4; ///< between rows of forces.csv and response.csv [s]
+    double       progress_seconds    = 10.0; ///< wall time between progress lines [s]
+    double       checkpoint_interval = 0.1;  ///< simulated time between checkpoints [s]; 0: on interrupt only
+    unsigned int threads             = 0;    ///< 0: all cores
+
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(dealii::ParameterHandler &prm);
+  };
+} // namespace floe::cases

@@ -1,0 +1,98 @@
+// Scene::read: every topic declares its parameters, the scene file is read, the command line's
+// overrides are applied, and every topic parses its values. deal.II's own messages for a bad
+// file or value are cut to their one informative line.
+#include "cases/parameters/coupling_parameters.h"
+#include "cases/scene.h"
+#include "dem/input_error.h"
+
+#include <sstream>
+
+namespace floe::cases
+{
+  namespace
+  {
+    /// The "Additional information" of a deal.II exception, on one line, without the stack.
+    std::string
+    what_deal_ii_says(const std::exception &e)
+    {
+      std::string text = e.what();
+      const auto begin = text.find("Additional information:");
+      if (begin != std::string::npos)
+        text = text.substr(begin + 23);
+      const auto end = text.find("Stacktrace:");
+      if (end != std::string::npos)
+        text = text.substr(0, end);
+      // Join the lines, dropping deal.II's rules of dashes and the indentation.
+      std::string        one_line, line;
+      std::istringstream lines(text);
+      while (std::getline(lines, line))
+        {
+          const auto first = line.find_first_not_of(" \t");
+          if (first == std::string::npos || line.find_first_not_of('-', first) == std::string::npos)
+            continue;
+          one_line += (one_line.empty() ? "" : " ") + line.substr(first);
+        }
+      return one_line;
+    }
+
+    /// Sets "section/subsection/key=value" in @p prm.
+    void
+    apply_override(dealii::ParameterHandler &prm, const std::string &o)
+    {
+      const auto equal = o.find('=');
+      if (equal == std::string::npos)
+        throw dem::InputError("override '" + o + "' is not of the form section/key=value");
+      std::string       path  = o.substr(0, equal);
+      const std::string value = o.substr(equal + 1);
+      unsigned int      depth = 0;
+      for (auto slash = path.find('/'); slash != std::string::npos; slash = path.find('/'))
+        {
+          prm.enter_subsection(path.substr(0, slash));
+          path = path.substr(slash + 1);
+          ++depth;
+        }
+      try
+        {
+          prm.set(path, value);
+        }
+      catch (const std::exception &e)
+        {
+          throw dem::InputError("override '" + o + "': " + what_deal_ii_says(e));
+        }
+      for (; depth > 0; --depth)
+        prm.leave_subsection();
+    }
+  } // namespace
+
+  Scene
+  Scene::read(const std::string &file, const std::vector<std::string> &overrides, dealii::ParameterHandler &prm)
+  {
+    RunParameters::declare(prm);
+    IceParameters::declare(prm);
+    WaterParameters::declare(prm);
+    StructureParameters::declare(prm);
+    CouplingTopic::declare(prm);
+    try
+      {
+        if (!file.empty())
+          prm.parse_input(file, "", true);
+        for (const std::string &o : overrides)
+          apply_override(prm, o);
+      }
+    catch (const dem::InputError &)
+      {
+        throw;
+      }
+    catch (const std::exception &e)
+      {
+        throw dem::InputError("scene '" + file + "': " + what_deal_ii_says(e));
+      }
+    Scene scene;
+    scene.run.parse(prm);
+    scene.ice.parse(prm);
+    scene.water.parse(prm);
+    scene.structure.parse(prm);
+    CouplingTopic::parse(prm, scene.coupling);
+    return scene;
+  }
+} // namespace floe::cases

@@ -1,0 +1,33 @@
+#include "cases/parameters/water_parameters.h"
+
+#include "cases/parameters/entries.h"
+
+namespace floe::cases
+{
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+
+  void
+  WaterParameters::declare(dealii::ParameterHandler &prm)
+  {
+    const WaterParameters d;
+    prm.enter_subsection("Water");
+    prm.declare_entry("enabled", d.enabled ? "true" : "false", Bool(), "buoyancy and drag of still water");
+    prm.declare_entry("density", default_text(d.water.density), Double(0), "rho_w [kg/m^3]");
+    prm.declare_entry("drag coefficient", default_text(d.water.drag_coefficient), Double(0), "C_d [-]");
+    prm.declare_entry("rotational drag coefficient", default_text(d.water.rotational_drag_coefficient), Double(0),
+                      "C_r [-]");
+    prm.leave_subsection();
+  }
+
+  void
+  WaterParameters::parse(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Water");
+    enabled                           = prm.get_bool("enabled");
+    water.density                     = prm.get_double("density");
+    water.drag_coefficient            = prm.get_double("drag coefficient");
+    water.rotational_drag_coefficient = prm.get_double("rotational drag coefficient");
+    prm.leave_subsection();
+  }
+} // namespace floe::cases

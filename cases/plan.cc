@@ -1,0 +1,49 @@
+#include "cases/plan.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace floe::cases
+{
+  namespace
+  {
+    /// The measured speed of the bonded sheet on one core (README), for the expected run time.
+    constexpr double measured_particle_steps_per_second = 6.0e6;
+
+    void
+    print_structure(const Simulation &simulation)
+    {
+      const structure::Structure *s = simulation.structure.get();
+      if (!s)
+        return;
+      std::printf("structure: %s, %zu FE cells", structure::to_string(s->mode()).c_str(), s->n_fe_cells());
+      if (simulation.loop->flexible())
+        {
+          std::printf(", %zu degrees of freedom, exchange every %u DEM steps\nnatural frequencies [Hz]:",
+                      s->cost().dofs, simulation.loop->steps_per_exchange());
+          for (const double f : s->natural_frequencies())
+            std::printf(" %.4g", f);
+        }
+      std::printf("\n");
+    }
+  } // namespace
+
+  void
+  print_plan(const Scene &scene, const Simulation &simulation)
+  {
+    const dem::System         &system = *simulation.system;
+    const dem::TimeStepLimits &l      = system.time_step_limits();
+    const double               steps  = std::ceil(scene.run.end_time / system.time_step());
+    const double               n      = static_cast<double>(system.particles().size());
+    std::printf("particles %zu, bonds %zu, structure triangles %zu\n", system.particles().size(), system.bonds().size(),
+                simulation.wall().triangles().size());
+    std::printf("time step %.4g s (limits: Rayleigh %.4g s, Hertz %.4g s, bond 2/omega %.4g s; bound %.4g s from the %s "
+                "limit)\n",
+                system.time_step(), l.rayleigh, l.hertz, l.bond, l.bound, l.binding.c_str());
+    print_structure(simulation);
+    std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB; about %.0f s at %.3g "
+                "particle-steps/s per core\n",
+                steps, scene.run.end_time, steps * n, system.memory_bytes() / 1e6,
+                steps * n / measured_particle_steps_per_second, measured_particle_steps_per_second);
+  }
+} // namespace floe::cases

@@ -1,0 +1,22 @@
+#pragma once
+// What a scene says about the coupling of the DEM and the structure: how many DEM steps make one
+// exchange window. Plain data with its range check; cases/ declares and parses it.
+#include "dem/input_error.h"
+
+namespace floe::coupling
+{
+  struct CouplingParameters
+  {
+    /// DEM steps per structural step [-]: the structure advances once per window of this many
+    /// DEM steps, under the window's mean load.
+    unsigned int steps_per_exchange = 1;
+
+    /// Throws dem::InputError naming the parameter when it is out of range.
+    void
+    check() const
+    {
+      dem::require_in_range("Coupling/steps per exchange", steps_per_exchange, "", 1, dem::Bound::closed, 100000,
+                            dem::Bound::closed);
+    }
+  };
+} // namespace floe::coupling

@@ -1,0 +1,54 @@
+#pragma once
+// The energy account of the interface between the ice and the structure, and the stability
+// checks of a coupled run built on it (physics.md section 8). The ice's work on the structure is
+// measured on both sides: on the DEM side as the sum over DEM steps of vertex load . vertex
+// velocity dt, on the structure side by its integrator. Serial staggering lags the load by one
+// window, so the two differ by that lag, not by their own size; and the structure can never hold
+// more energy than the ice gave it. A run that breaks either bound, or whose motion is no longer
+// finite, is unstable: check() stops it with dem::InstabilityError saying which bound and what
+// to change.
+#include "dem/checkpoint.h"
+#include "dem/vector.h"
+#include "structure/structure_model.h"
+
+#include <vector>
+
+namespace floe::coupling
+{
+  /// The energy accounts of the interface and the structure [J].
+  struct InterfaceEnergy
+  {
+    double work_by_ice_dem_side       = 0.0; ///< sum F_v . v_v dt over the DEM steps
+    double work_by_ice_structure_side = 0.0; ///< the structure integrator's work of the loads
+    double structure_kinetic          = 0.0;
+    double structure_strain           = 0.0;
+    /// work on the structure - its energy now: Rayleigh damping and numerical dissipation.
+    double structure_dissipated = 0.0;
+    double mismatch() const { return work_by_ice_dem_side - work_by_ice_structure_side; }
+  };
+
+  class InterfaceAccount
+  {
+  public:
+    /// Adds one DEM step's work of the @p vertex_loads [N] moving with @p vertex_velocities
+    /// [m/s] over @p dt [s].
+    void add_step(const std::vector<dem::Vec3> &vertex_loads, const std::vector<dem::Vec3> &vertex_velocities,
+                  double dt);
+
+    /// Both sides' work and the structure's energies now.
+    InterfaceEnergy energy(const structure::Structure &structure) const;
+
+    /// Throws dem::InstabilityError when @p motion is not finite, when @p structure holds more
+    /// energy than it was given, or when the two sides' work disagree beyond the lag; the
+    /// message names the time @p time [s] and what to change (@p steps_per_exchange, now).
+    void check(const structure::Structure &structure, const std::vector<dem::Vec3> &displacement,
+               const std::vector<dem::Vec3> &velocity, double time, unsigned int steps_per_exchange) const;
+
+    void archive_state(dem::StateArchive &archive) { archive(work_dem_side_); }
+
+  private:
+    static constexpr double energy_floor = 1e-2; ///< [J], below which nothing is judged
+
+    double work_dem_side_ = 0.0;
+  };
+} // namespace floe::coupling
