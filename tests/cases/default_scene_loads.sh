@@ -12,11 +12,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$floe" run "$scene" --set "Run/progress interval=1000" -o "$work/run" > "$work/log" || { cat "$work/log"; exit 1; }
 summary="$work/run/summary.json"
-value() { sed -n "s/.*\"$1\": {\"max\": \([-0-9.e+]*\), \"min\": \([-0-9.e+]*\), \"mean\": \([-0-9.e+]*\).*/\\$2/p" "$summary"; }
-fx_max=$(value Fx 1)
-fz_mean=$(value Fz 3)
-broken=$(sed -n 's/.*"bonds_broken": \([0-9]*\).*/\1/p' "$summary")
-lost=$(sed -n 's/.*"lost_particles": \([0-9]*\).*/\1/p' "$summary")
+fx_max=$(jq '.forces.Fx.max' "$summary")
+fz_mean=$(jq '.forces.Fz.mean' "$summary")
+broken=$(jq '.bonds_broken' "$summary")
+lost=$(jq '.lost_particles' "$summary")
 echo "peak Fx $fx_max N (Croasdale: 45-60 N), mean Fz $fz_mean N, bonds broken $broken, lost $lost"
 awk -v fx="$fx_max" -v fz="$fz_mean" -v b="$broken" -v l="$lost" \
   'BEGIN { exit !(fx > 30 && fx < 90 && fz > 0 && b > 0 && l == 0) }'

@@ -41,10 +41,10 @@ for file in forces.csv response.csv; do
   fi
 done
 for key in particles bonds_broken steps lost_particles; do
-  a=$(grep "\"$key\"" "$work/whole/summary.json"); b=$(grep "\"$key\"" "$work/killed/summary.json")
+  a=$(jq ".$key" "$work/whole/summary.json"); b=$(jq ".$key" "$work/killed/summary.json")
   [ "$a" == "$b" ] || { echo "summary $key: $a vs $b"; failed=1; }
 done
 rows=$(($(wc -l < "$work/whole/forces.csv") - 1))
-broken=$(grep '"bonds_broken"' "$work/whole/summary.json")
+broken="bonds broken: $(jq .bonds_broken "$work/whole/summary.json")"
 echo "forces.csv: $rows rows identical; $broken"
 exit $failed
