@@ -1,7 +1,7 @@
 // The cone-and-shaft mesh and the DEM's triangle mesh of its wetted surface: boundary ids, the
 // surface on the true cone (the manifold), triangles facing outwards and sharing their edges, the
 // study's triangle count, and impossible geometry refused by name.
-#include "dem/input_error.h"
+#include "structure/parameter_error.h"
 #include "structure/shell_mesh.h"
 #include "structure/structure_parameters.h"
 #include "structure/surface.h"
