@@ -1,4 +1,5 @@
-# End-to-end tests of the floe executable.
+# The cases' units (GoogleTest, against floe_cases), and end-to-end tests of the floe executable.
+floe_test_folder(cases MPI_MAIN LIBS floe_cases)
 add_test(NAME cases.RestartedRunMatchesTheUninterruptedOne
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
 set_tests_properties(cases.RestartedRunMatchesTheUninterruptedOne PROPERTIES LABELS fast TIMEOUT 600)

@@ -1,0 +1,166 @@
+// The scene's parameters and what the scene builds from them, without running: every default
+// comes from the solvers' own structs (stated once), bad values are refused by name, the sheet
+// stands where the scene says, and the monitors' sample times do not drift.
+#include "cases/ice_sheet.h"
+#include "cases/monitor.h"
+#include "cases/parameters/entries.h"
+#include "cases/scene.h"
+#include "dem/input_error.h"
+#include "dem/lattice.h"
+#include "structure/parameter_error.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace floe;
+
+namespace
+{
+  cases::Scene
+  read(const std::vector<std::string> &overrides = {})
+  {
+    dealii::ParameterHandler prm;
+    return cases::Scene::read("", overrides, prm);
+  }
+
+  /// The message of what reading the scene with @p override throws, or "" when it does not.
+  template <class Error>
+  std::string
+  refusal(const std::string &override)
+  {
+    try
+      {
+        read({override});
+      }
+    catch (const Error &e)
+      {
+        return e.what();
+      }
+    return "";
+  }
+} // namespace
+
+TEST(SceneParameters, DefaultsAreTheSolversOwn)
+{
+  // A scene file that says nothing runs the solvers' defaults: each is stated once, in its struct.
+  const cases::Scene scene = read();
+  const structure::StructureParameters model;
+  EXPECT_EQ(scene.structure.model.damping.ratio_1, model.damping.ratio_1);
+  EXPECT_EQ(scene.structure.model.damping.ratio_2, model.damping.ratio_2);
+  EXPECT_EQ(scene.structure.model.cone.waterline_diameter, model.cone.waterline_diameter);
+  EXPECT_EQ(scene.structure.model.cone.cone_angle_degrees, model.cone.cone_angle_degrees);
+  EXPECT_EQ(scene.structure.model.wall_thickness, model.wall_thickness);
+  EXPECT_EQ(scene.structure.model.cell_length, model.cell_length);
+  EXPECT_EQ(scene.structure.model.material.youngs_modulus, model.material.youngs_modulus);
+  EXPECT_EQ(scene.structure.model.n_modes, model.n_modes);
+  EXPECT_EQ(scene.structure.model.mode, model.mode);
+  const dem::WaterParameters water;
+  EXPECT_EQ(scene.water.water.density, water.density);
+  EXPECT_EQ(scene.water.water.drag_coefficient, water.drag_coefficient);
+  EXPECT_EQ(scene.water.water.rotational_drag_coefficient, water.rotational_drag_coefficient);
+  const dem::ParallelBondParameters bonds;
+  EXPECT_EQ(scene.ice.bonds.tensile_strength, bonds.tensile_strength);
+  EXPECT_EQ(scene.ice.bonds.shear_strength, bonds.shear_strength);
+  EXPECT_EQ(scene.ice.bonds.radius_ratio, bonds.radius_ratio);
+  const dem::Material ice;
+  EXPECT_EQ(scene.ice.material.youngs_modulus, ice.youngs_modulus);
+  EXPECT_EQ(scene.ice.material.density, ice.density);
+  const dem::InteractionProperties interaction;
+  EXPECT_EQ(scene.ice.interaction.restitution, interaction.restitution);
+  EXPECT_EQ(scene.structure.interaction.friction, interaction.friction);
+  const cases::RunParameters run;
+  EXPECT_EQ(scene.run.force_interval, run.force_interval);
+  EXPECT_EQ(scene.run.checkpoint_interval, run.checkpoint_interval);
+  EXPECT_EQ(scene.coupling.steps_per_exchange, coupling::CouplingParameters().steps_per_exchange);
+}
+
+TEST(SceneParameters, ADefaultReadsBackToTheSameDouble)
+{
+  for (const double x : {0.0123, 1.0 / 3.0, 2.0e11, 2e-4, 0.1 + 0.2, 5.99033263191448e-06})
+    EXPECT_EQ(std::strtod(cases::default_text(x).c_str(), nullptr), x) << cases::default_text(x);
+  EXPECT_EQ(cases::default_text(0.0123), "0.0123");
+}
+
+TEST(SceneParameters, ABadValueIsRefusedWithItsNameAndRange)
+{
+  // Out of the pattern's range: deal.II's own check, named by the override.
+  EXPECT_NE(refusal<dem::InputError>("Ice/width=-1").find("Ice/width=-1"), std::string::npos);
+  EXPECT_NE(refusal<dem::InputError>("Coupling/steps per exchange=0").find("steps per exchange"), std::string::npos);
+  EXPECT_NE(refusal<dem::InputError>("Run/no such key=1").find("no such key"), std::string::npos);
+  // In the pattern but impossible for the model: the solver's check names the parameter and range.
+  const std::string pusher = refusal<dem::InputError>("Ice/pusher depth=0.001");
+  EXPECT_NE(pusher.find("Ice/pusher depth"), std::string::npos) << pusher;
+  EXPECT_NE(pusher.find("valid range"), std::string::npos) << pusher;
+  const std::string wall = refusal<structure::ParameterError>("Structure/wall thickness=0.5");
+  EXPECT_NE(wall.find("Structure/wall thickness"), std::string::npos) << wall;
+  EXPECT_NE(wall.find("valid range"), std::string::npos) << wall;
+  EXPECT_NE(refusal<dem::InputError>("Structure/rigid velocity=0.1, 0").find("rigid velocity"), std::string::npos);
+}
+
+TEST(SceneParameters, APrescribedMotionIsForTheRigidModeOnly)
+{
+  const std::vector<std::string> elastic_moving{"Structure/mode=elastic", "Structure/rigid velocity=0.1, 0, 0"};
+  dealii::ParameterHandler prm;
+  EXPECT_THROW(cases::Scene::read("", elastic_moving, prm), dem::InputError);
+}
+
+TEST(IceSheet, FrontStandsTheGapOffTheWaterlineAndFloatsAtItsDraft)
+{
+  const cases::Scene scene = read({"Ice/width=0.3", "Ice/length=0.2", "Ice/initial gap=0.004"});
+  const structure::ConeGeometry &cone = scene.structure.model.cone;
+  const dem::ParticleStore p = cases::make_ice_sheet(scene.ice, scene.water, cone);
+  double front = -HUGE_VAL, bottom = HUGE_VAL, y_min = HUGE_VAL, y_max = -HUGE_VAL;
+  double prescribed_back = -HUGE_VAL, free_front = HUGE_VAL;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      front  = std::max(front, p.position[i].x() + p.radius[i]);
+      bottom = std::min(bottom, p.position[i].z() - p.radius[i]);
+      y_min = std::min(y_min, p.position[i].y()), y_max = std::max(y_max, p.position[i].y());
+      EXPECT_EQ(p.velocity[i], dem::Vec3(scene.ice.drift_speed, 0, 0));
+      if (p.motion[i] == dem::Motion::prescribed)
+        prescribed_back = std::max(prescribed_back, p.position[i].x());
+      else
+        free_front = std::min(free_front, p.position[i].x());
+    }
+  // The gap is measured from the particles' surfaces to the cone at the waterline. The sheet is
+  // laid from its back over its length, so its front row stands at most one lattice pitch (at
+  // most d) behind the nominal front: the gap is initial_gap plus what the length leaves over.
+  const double nominal_front = -0.5 * cone.waterline_diameter - scene.ice.initial_gap;
+  EXPECT_LE(front, nominal_front + 1e-12);
+  EXPECT_GT(front, nominal_front - scene.ice.particle_diameter);
+  // Archimedes: a sheet of density rho_i floats with rho_i / rho_w of its thickness under water.
+  const double thickness = dem::hcp_sheet_thickness(scene.ice.particle_diameter, scene.ice.n_layers);
+  EXPECT_NEAR(bottom, -scene.ice.material.density / scene.water.water.density * thickness, 1e-12);
+  // Centred across the drift, within one particle of the width asked for.
+  EXPECT_NEAR(y_min + y_max, 0.0, scene.ice.particle_diameter);
+  EXPECT_LE(y_max - y_min, scene.ice.width + 1e-12);
+  // Only the back strip is driven: its last row lies before every free particle.
+  EXPECT_LT(prescribed_back, free_front);
+  EXPECT_LT(prescribed_back - (front - scene.ice.length), scene.ice.pusher_depth + scene.ice.particle_diameter);
+  // Every particle starts inside the domain.
+  const dem::SystemParameters system = cases::ice_system_parameters(scene.run, scene.ice, cone);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    EXPECT_TRUE(system.domain->contains(p.position[i]));
+}
+
+TEST(SampleTimes, EveryPeriodFromTheFirstWithoutDrift)
+{
+  // A period of 2e-4 s sampled at steps of 6e-6 s for 10^5 steps: each sample within a step
+  // after its time, 10^5 x 6e-6 / 2e-4 = 3000 of them after the one at t = 0.
+  cases::SampleTimes times(2e-4, 2e-4);
+  const double       dt = 6e-6;
+  int                n  = 0;
+  for (int step = 1; step <= 100000; ++step)
+    if (times.due(step * dt))
+      {
+        ++n;
+        EXPECT_LT(step * dt - n * 2e-4, dt + 1e-12);
+        EXPECT_GE(step * dt - n * 2e-4, -1e-12);
+      }
+  EXPECT_EQ(n, 3000);
+  cases::SampleTimes never(0.0, 0.0);
+  EXPECT_FALSE(never.due(1.0));
+}
