@@ -29,8 +29,8 @@ namespace floe::structure
   {
     if (n_modes + 2 >= model.n_dofs())
       throw ParameterError("parameter 'Structure/modes' = " + std::to_string(n_modes) +
-                            " needs a finer mesh (the model has " + std::to_string(model.n_dofs()) +
-                            " degrees of freedom)");
+                           " needs a finer mesh (the model has " + std::to_string(model.n_dofs()) +
+                           " degrees of freedom)");
     const SparseCholesky inverse(model.stiffness_matrix()); // shift-invert about 0
     SolverControl control(10000, 1e-10);
     const unsigned int n_arnoldi = std::min<unsigned int>(std::max(2 * n_modes + 2, 20u), model.n_dofs() - 1);

@@ -7,7 +7,6 @@
 
 namespace floe::structure
 {
-
   StructureMode
   parse_structure_mode(const std::string &name)
   {
@@ -18,7 +17,7 @@ namespace floe::structure
     if (name == "modal")
       return StructureMode::modal;
     throw ParameterError("parameter 'Structure/mode' = '" + name +
-                          "' is not one of rigid, elastic, modal");
+                         "' is not one of rigid, elastic, modal");
   }
 
   std::string
@@ -67,17 +66,17 @@ namespace floe::structure
       {
         if (ratio_1 != ratio_2)
           throw ParameterError("parameters 'Structure/damping ratio 1' and '2' differ (" + std::to_string(ratio_1) +
-                                ", " + std::to_string(ratio_2) + ") at one frequency (" + std::to_string(f_1) +
-                                " Hz); set 'Structure/damping frequency 1' and '2' apart");
+                               ", " + std::to_string(ratio_2) + ") at one frequency (" + std::to_string(f_1) +
+                               " Hz); set 'Structure/damping frequency 1' and '2' apart");
         return {ratio_1 * w1, ratio_1 / w1}; // equal shares of mass and stiffness damping
       }
     const double b = 2.0 * (ratio_2 * w2 - ratio_1 * w1) / (w2 * w2 - w1 * w1);
     const double a = 2.0 * ratio_1 * w1 - b * w1 * w1;
     if (a < 0.0 || b < 0.0)
       throw ParameterError("Rayleigh damping for 'Structure/damping ratio 1' = " + std::to_string(ratio_1) + " at " +
-                            std::to_string(f_1) + " Hz and 'damping ratio 2' = " + std::to_string(ratio_2) + " at " +
-                            std::to_string(f_2) + " Hz needs a negative coefficient (a = " + std::to_string(a) +
-                            " 1/s, b = " + std::to_string(b) + " s): choose ratios closer to each other");
+                           std::to_string(f_1) + " Hz and 'damping ratio 2' = " + std::to_string(ratio_2) + " at " +
+                           std::to_string(f_2) + " Hz needs a negative coefficient (a = " + std::to_string(a) +
+                           " 1/s, b = " + std::to_string(b) + " s): choose ratios closer to each other");
     return {a, b};
   }
 
@@ -88,11 +87,11 @@ namespace floe::structure
     const double neck_radius = 0.5 * cone.neck_diameter();
     if (!solid)
       check_parameter(section + "/wall thickness", wall_thickness,
-                       "m (thinner than the shaft's radius)", {0.0, false, neck_radius, false});
+                      "m (thinner than the shaft's radius)", {0.0, false, neck_radius, false});
     check_parameter(section + "/cells around", cells_around, "", {6, true, 4096, true});
     if (solid && cells_around % 4 != 0)
       throw ParameterError("parameter '" + section + "/cells around' = " + std::to_string(cells_around) +
-                            " must be a multiple of 4 for a solid cone (the core of each section is a square)");
+                           " must be a multiple of 4 for a solid cone (the core of each section is a square)");
     check_parameter(section + "/cells through thickness", cells_through_thickness, "", {1, true, 16, true});
     check_parameter(section + "/fe degree", fe_degree, "", {1, true, 4, true});
     check_parameter(section + "/surface subdivisions", surface_subdivisions, "", {1, true, 64, true});
@@ -100,13 +99,15 @@ namespace floe::structure
     // short that the wall's cells become needles.
     const double shortest_segment = std::min(cone.neck_depth, cone.shaft_depth - cone.neck_depth);
     const double wall = solid ? neck_radius : wall_thickness;
-    check_parameter(section + "/cell length", cell_length, "m (at most the shaft or neck length)", {0.05 * wall, true, shortest_segment, true});
+    check_parameter(section + "/cell length", cell_length, "m (at most the shaft or neck length)",
+                    {0.05 * wall, true, shortest_segment, true});
     const double circumferential = 2.0 * M_PI * neck_radius / cells_around;
     check_parameter(section + "/cells around (the ratio of the cell width round the neck to the wall "
-                               "thickness; raise cells around)",
-                     circumferential / wall, "", {0.0, false, 50.0, true});
+                              "thickness; raise cells around)",
+                    circumferential / wall, "", {0.0, false, 50.0, true});
     material.check(section);
-    check_parameter(section + "/foundation stiffness", foundation_stiffness, "Pa/m", ValidRange::non_negative());
+    check_parameter(section + "/foundation stiffness", foundation_stiffness, "Pa/m",
+                    ValidRange::non_negative());
     check_parameter(section + "/top mass", top_mass, "kg", ValidRange::non_negative());
     check_parameter(section + "/damping ratio 1", damping.ratio_1, "", {0.0, true, 1.0, false});
     check_parameter(section + "/damping ratio 2", damping.ratio_2, "", {0.0, true, 1.0, false});
