@@ -6,6 +6,7 @@
 #include "dem/input_error.h"
 
 #include <sstream>
+#include <utility>
 
 namespace floe::cases
 {
@@ -35,6 +36,25 @@ namespace floe::cases
       return one_line;
     }
 
+    /// Parameters that moved to another section, as (old path, new path).
+    const std::pair<const char *, const char *> moved_parameters[] = {
+      {"Structure/steps per exchange", "Coupling/steps per exchange"}};
+
+    /// @p message, with where a parameter went if the message says it is not declared and it moved.
+    std::string
+    with_moves(std::string message)
+    {
+      if (message.find("declared") == std::string::npos)
+        return message;
+      for (const auto &[old_path, new_path] : moved_parameters)
+        {
+          const std::string old_name = std::string(old_path).substr(std::string(old_path).rfind('/') + 1);
+          if (message.find(old_name) != std::string::npos)
+            message += std::string(" ('") + old_path + "' is now '" + new_path + "')";
+        }
+      return message;
+    }
+
     /// Sets "section/subsection/key=value" in @p prm.
     void
     apply_override(dealii::ParameterHandler &prm, const std::string &o)
@@ -57,7 +77,7 @@ namespace floe::cases
         }
       catch (const std::exception &e)
         {
-          throw dem::InputError("override '" + o + "': " + what_deal_ii_says(e));
+          throw dem::InputError(with_moves("override '" + o + "': " + what_deal_ii_says(e)));
         }
       for (; depth > 0; --depth)
         prm.leave_subsection();
@@ -75,7 +95,7 @@ namespace floe::cases
     try
       {
         if (!file.empty())
-          prm.parse_input(file, "", true);
+          prm.parse_input(file, "", false); // an entry the scene does not declare is an error, not skipped
         for (const std::string &o : overrides)
           apply_override(prm, o);
       }
@@ -85,7 +105,7 @@ namespace floe::cases
       }
     catch (const std::exception &e)
       {
-        throw dem::InputError("scene '" + file + "': " + what_deal_ii_says(e));
+        throw dem::InputError(with_moves("scene '" + file + "': " + what_deal_ii_says(e)));
       }
     Scene scene;
     scene.run.parse(prm);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,10 @@ TEST(SceneParameters, ABadValueIsRefusedWithItsNameAndRange)
   EXPECT_NE(refusal<dem::InputError>("Ice/width=-1").find("Ice/width=-1"), std::string::npos);
   EXPECT_NE(refusal<dem::InputError>("Coupling/steps per exchange=0").find("steps per exchange"), std::string::npos);
   EXPECT_NE(refusal<dem::InputError>("Run/no such key=1").find("no such key"), std::string::npos);
+  // A parameter that moved says where to.
+  EXPECT_NE(refusal<dem::InputError>("Structure/steps per exchange=2").find("is now 'Coupling/steps per exchange'"),
+            std::string::npos);
+  EXPECT_EQ(refusal<dem::InputError>("Coupling/steps per exchange=0").find("is now"), std::string::npos);
   // In the pattern but impossible for the model: the solver's check names the parameter and range.
   const std::string pusher = refusal<dem::InputError>("Ice/pusher depth=0.001");
   EXPECT_NE(pusher.find("Ice/pusher depth"), std::string::npos) << pusher;
@@ -98,6 +103,25 @@ TEST(SceneParameters, ABadValueIsRefusedWithItsNameAndRange)
   EXPECT_NE(wall.find("Structure/wall thickness"), std::string::npos) << wall;
   EXPECT_NE(wall.find("valid range"), std::string::npos) << wall;
   EXPECT_NE(refusal<dem::InputError>("Structure/rigid velocity=0.1, 0").find("rigid velocity"), std::string::npos);
+}
+
+TEST(SceneParameters, AnEntryTheSceneDoesNotDeclareIsRefusedNotSkipped)
+{
+  // A misspelt key would otherwise run the default silently.
+  const std::string file = testing::TempDir() + "misspelt.prm";
+  std::ofstream(file) << "subsection Ice\n  set drift sped = 0.08\nend\n";
+  dealii::ParameterHandler prm;
+  try
+    {
+      cases::Scene::read(file, {}, prm);
+      FAIL() << "the misspelt entry was skipped";
+    }
+  catch (const dem::InputError &e)
+    {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("drift sped"), std::string::npos) << message;
+      EXPECT_NE(message.find("Line <2>"), std::string::npos) << message;
+    }
 }
 
 TEST(SceneParameters, APrescribedMotionIsForTheRigidModeOnly)
