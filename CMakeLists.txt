@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(floe VERSION 0.1.0 LANGUAGES CXX)
+project(floe VERSION 0.3.0 LANGUAGES CXX)
 
 # Sea ice breaking against offshore structures: a bonded-particle DEM (dem/) coupled to a
 # deal.II structural model (structure/). dem/ builds and tests without deal.II.

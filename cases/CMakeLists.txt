@@ -7,7 +7,9 @@ file(GLOB FLOE_CASES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
 list(FILTER FLOE_CASES_SOURCES EXCLUDE REGEX "/main\\.cc$")
 add_library(floe_cases ${FLOE_CASES_SOURCES})
 target_include_directories(floe_cases PUBLIC ${PROJECT_SOURCE_DIR} ${DEAL_II_INCLUDE_DIRS})
-target_link_libraries(floe_cases PUBLIC floe_coupling floe_dem_vtk nlohmann_json::nlohmann_json ${DEAL_II_LIBRARIES_RELEASE})
+target_compile_definitions(floe_cases PRIVATE FLOE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(floe_cases PUBLIC floe_coupling floe_dem_vtk nlohmann_json::nlohmann_json
+                      ${DEAL_II_LIBRARIES_RELEASE})
 
 add_executable(floe main.cc)
 target_link_libraries(floe PRIVATE floe_cases)

@@ -23,7 +23,8 @@ namespace floe::cases
     double
     sheet_back(const IceParameters &ice, const structure::ConeGeometry &cone)
     {
-      const double front = cone.centre.x() - 0.5 * cone.waterline_diameter - ice.initial_gap - 0.5 * ice.particle_diameter;
+      const double front =
+        cone.centre.x() - 0.5 * cone.waterline_diameter - ice.initial_gap - 0.5 * ice.particle_diameter;
       return front - ice.length;
     }
   } // namespace
@@ -32,7 +33,7 @@ namespace floe::cases
   make_ice_sheet(const IceParameters &ice, const WaterParameters &water, const structure::ConeGeometry &cone)
   {
     const double thickness = dem::hcp_sheet_thickness(ice.particle_diameter, ice.n_layers);
-    const double draft     = water.enabled ? ice.material.density / water.water.density * thickness : 0.0;
+    const double draft     = water.enabled ? ice.material.density / water.model.density * thickness : 0.0;
     dem::HcpSheetParameters sheet;
     // The lattice's x is the drift direction: its "width" (x) is the ice's length along the
     // drift, its "length" (y) the ice's width across it.

@@ -44,19 +44,12 @@ main(int argc, char **argv)
     {
       return check_or_run(cases::parse_command_line(argc, argv));
     }
-  catch (const dem::InputError &e)
-    {
-      std::cerr << "floe: input error: " << e.what() << '\n';
-      return 2;
-    }
-  catch (const structure::ParameterError &e)
-    {
-      std::cerr << "floe: input error: " << e.what() << '\n';
-      return 2;
-    }
   catch (const std::exception &e)
     {
-      std::cerr << "floe: error: " << e.what() << '\n';
-      return 1;
+      // The DEM's and the structure's input errors: the scene asked for what cannot be.
+      const bool input =
+        dynamic_cast<const dem::InputError *>(&e) || dynamic_cast<const structure::ParameterError *>(&e);
+      std::cerr << (input ? "floe: input error: " : "floe: error: ") << e.what() << '\n';
+      return input ? 2 : 1;
     }
 }

@@ -22,7 +22,7 @@ namespace floe::cases
   public:
     virtual ~Monitor() = default;
     virtual void start() {}
-    virtual void sample() = 0;
+    virtual void sample() {}
     virtual void archive_state(dem::StateArchive &) {}
     virtual void flush() {}
     virtual void finish(nlohmann::ordered_json &) {}

@@ -25,6 +25,20 @@ namespace floe::cases
     {
       stop_signal = signal;
     }
+
+    /// Writes @p json to @p path through a temporary file and a rename: whole or absent.
+    void
+    write_json(const std::filesystem::path &path, const nlohmann::ordered_json &json)
+    {
+      const std::filesystem::path partial = path.string() + ".part";
+      {
+        std::ofstream out(partial);
+        out << json.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
+        if (!out.flush())
+          throw std::runtime_error("cannot write '" + partial.string() + "'");
+      }
+      std::filesystem::rename(partial, path);
+    }
   } // namespace
 
   Run::Run(const Scene &scene, const dealii::ParameterHandler &prm, RunOptions options)
@@ -45,19 +59,20 @@ namespace floe::cases
   int
   Run::run()
   {
-    set_up();
+    stop_signal = 0;
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
     int status = 0;
     try
       {
         clock_.start();
+        set_up();
         while (!done())
           {
             advance();
             sample();
           }
-        if (stop_signal)
+        if (!reached_end())
           status = interrupt();
       }
     catch (const dem::InstabilityError &e)
@@ -84,10 +99,12 @@ namespace floe::cases
         std::printf("restarting at t = %.6g s, step %llu\n", simulation_.system->time(),
                     static_cast<unsigned long long>(simulation_.system->n_steps()));
       }
-    else
-      for (const auto &m : monitors_)
-        m->start();
     prm_.print_parameters((options_.folder / "scene.prm").string(), dealii::ParameterHandler::PRM);
+    if (options_.restart)
+      return;
+    dealii::TimerOutput::Scope scope(timer_, "output");
+    for (const auto &m : monitors_)
+      m->start();
   }
 
   // The monitors, in the order they sample: what a step's row records is checked before the
@@ -115,10 +132,16 @@ namespace floe::cases
   }
 
   bool
-  Run::done() const
+  Run::reached_end() const
   {
     const dem::System &system = *simulation_.system;
-    return stop_signal || system.time() >= scene_.run.end_time - 0.5 * system.time_step();
+    return system.time() >= scene_.run.end_time - 0.5 * system.time_step();
+  }
+
+  bool
+  Run::done() const
+  {
+    return stop_signal || reached_end();
   }
 
   void
@@ -156,7 +179,7 @@ namespace floe::cases
     nlohmann::ordered_json summary;
     for (const auto &m : monitors_)
       m->finish(summary);
-    std::ofstream((options_.folder / "summary.json").string()) << summary.dump(2) << '\n';
+    write_json(options_.folder / "summary.json", summary);
     RunSummary::print(summary, status, options_.folder.string());
   }
 } // namespace floe::cases

@@ -33,6 +33,9 @@ namespace floe::cases
   public:
     /// Builds the simulation of @p scene, whose parameters (every value) are in @p prm.
     Run(const Scene &scene, const dealii::ParameterHandler &prm, RunOptions options);
+    /// The simulation, the clock and the monitors refer to each other: a Run stays where it is.
+    Run(const Run &) = delete;
+    Run &operator=(const Run &) = delete;
 
     /// What the run will be (`floe check`).
     void print_plan() const;
@@ -44,6 +47,7 @@ namespace floe::cases
   private:
     void set_up();
     void add_monitors();
+    bool reached_end() const;
     bool done() const;
     void advance();
     void sample();
@@ -53,7 +57,7 @@ namespace floe::cases
     const Scene                          &scene_;
     const dealii::ParameterHandler       &prm_;
     RunOptions                            options_;
-    dealii::TimerOutput                   timer_;
+    dealii::TimerOutput                   timer_; ///< before simulation_: its loop times into it
     Simulation                            simulation_;
     RunClock                              clock_;
     std::vector<std::unique_ptr<Monitor>> monitors_;

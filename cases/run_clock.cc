@@ -39,7 +39,12 @@ namespace floe::cases
         else
           ++phase;
       }
-    if (archive.reading())
-      before_total_ = total;
+    if (!archive.reading())
+      return;
+    before_total_ = total;
+    // This process's set-up (the structure's first window) is in the timer already, and the run
+    // before the checkpoint counted it too.
+    for (const auto &[name, seconds] : timer_.get_summary_data(dealii::TimerOutput::total_wall_time))
+      before_phases_[name] -= seconds;
   }
 } // namespace floe::cases

@@ -18,7 +18,7 @@ namespace floe::cases
                                                   ice_system_parameters(scene.run, scene.ice, cone));
       system->add_bonds(scene.ice.bonds);
       if (scene.water.enabled)
-        system->set_water(scene.water.water);
+        system->set_water(scene.water.model);
       return system;
     }
   } // namespace
@@ -38,7 +38,8 @@ namespace floe::cases
     else
       {
         simulation.structure = structure::Structure::make(structure.model);
-        vertices.assign(simulation.structure->surface_vertices().begin(), simulation.structure->surface_vertices().end());
+        const std::vector<dem::Vec3> &surface = simulation.structure->surface_vertices();
+        vertices.assign(surface.begin(), surface.end());
         triangles = simulation.structure->surface_triangles();
       }
     simulation.system->add_wall(dem::TriangleMeshWall(coupling::structure_wall(

@@ -27,12 +27,14 @@ namespace floe::cases
     coupling::CouplingParameters coupling;
 
     /// Declares every parameter in @p prm, reads @p file, then applies the "section/key=value"
-    /// @p overrides. Throws dem::InputError naming the parameter on any bad value.
+    /// @p overrides. Throws dem::InputError (the structure's own checks: structure::ParameterError)
+    /// naming the parameter on any bad value.
     static Scene read(const std::string &file, const std::vector<std::string> &overrides,
                       dealii::ParameterHandler &prm);
 
     /// Builds the simulation (DEM initialized: bonds formed, time step checked; the structure's
-    /// FE system and modes where elastic or modal). The loop's phases are timed in @p timer.
+    /// FE system and modes where elastic or modal). The loop's phases are timed in @p timer,
+    /// which must outlive the simulation.
     Simulation build(dealii::TimerOutput &timer) const;
   };
 } // namespace floe::cases

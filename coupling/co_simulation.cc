@@ -5,6 +5,8 @@
 #include <deal.II/base/timer.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace floe::coupling
 {
@@ -20,7 +22,9 @@ namespace floe::coupling
   {
     parameters_.check();
     if (structure && wall().vertices().size() != structure->surface_vertices().size())
-      throw dem::InputError("the DEM's structure wall and the structure's surface differ in their vertices");
+      throw std::logic_error("the DEM's structure wall has " + std::to_string(wall().vertices().size()) +
+                             " vertices, the structure's surface " +
+                             std::to_string(structure->surface_vertices().size()));
     if (!structure_)
       return;
     structure_->set_time_step(parameters_.steps_per_exchange * system.time_step());
@@ -47,7 +51,7 @@ namespace floe::coupling
   {
     if (structure_)
       return step_flexible();
-    TimerOutput::Scope scope(timer_, "DEM");
+    TimerOutput::Scope scope(timer_, "dem");
     system_.step();
   }
 
@@ -64,7 +68,7 @@ namespace floe::coupling
       mutable_wall().set_vertex_motion(positions_, velocities_);
     }
     {
-      TimerOutput::Scope scope(timer_, "DEM");
+      TimerOutput::Scope scope(timer_, "dem");
       system_.step();
     }
     {

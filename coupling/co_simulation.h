@@ -38,7 +38,7 @@ namespace floe::coupling
     /// with the structure's surface vertices). @p structure: the structure behind that wall, or
     /// nullptr for a rigid surface without one; an elastic or modal structure gets its time step
     /// here (steps per exchange x the DEM's), so it must not have one yet. The phases' wall time
-    /// goes to @p timer's sections "DEM", "mapping" and "structure".
+    /// goes to @p timer's sections "dem", "mapping" and "structure"; @p timer must outlive the loop.
     CoSimulation(dem::System &system, std::size_t wall_index, structure::Structure *structure,
                  const CouplingParameters &parameters, dealii::TimerOutput &timer);
 

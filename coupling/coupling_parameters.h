@@ -7,6 +7,8 @@ namespace floe::coupling
 {
   struct CouplingParameters
   {
+    static constexpr unsigned int max_steps_per_exchange = 100000; ///< [-]
+
     /// DEM steps per structural step [-]: the structure advances once per window of this many
     /// DEM steps, under the window's mean load.
     unsigned int steps_per_exchange = 1;
@@ -15,8 +17,8 @@ namespace floe::coupling
     void
     check() const
     {
-      dem::require_in_range("Coupling/steps per exchange", steps_per_exchange, "", 1, dem::Bound::closed, 100000,
-                            dem::Bound::closed);
+      dem::require_in_range("Coupling/steps per exchange", steps_per_exchange, "", 1, dem::Bound::closed,
+                            max_steps_per_exchange, dem::Bound::closed);
     }
   };
 } // namespace floe::coupling

@@ -25,8 +25,6 @@ namespace floe::coupling
     /// @p rest: the surface vertices at rest [m].
     explicit SurfaceMap(std::vector<dem::Vec3> rest);
 
-    std::size_t n_vertices() const { return rest_.size(); }
-
     /// A new window starts where the last one ended; @p displacement [m] and @p velocity [m/s]
     /// are the structure's surface motion at its end.
     void begin_window(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity);
@@ -40,10 +38,6 @@ namespace floe::coupling
 
     /// The mean vertex load over the @p n_steps DEM steps of the window [N]; the sum starts again.
     const std::vector<dem::Vec3> &window_mean_load(unsigned int n_steps);
-
-    /// The structure's motion at the window's end (displacement [m], velocity [m/s]).
-    const std::vector<dem::Vec3> &displacement_at_end() const { return displacement_1_; }
-    const std::vector<dem::Vec3> &velocity_at_end() const { return velocity_1_; }
 
     /// Writes or reads the window's state: the load sum and the motion at both ends.
     void archive_state(dem::StateArchive &archive);

@@ -15,16 +15,16 @@ namespace floe::structure
   void
   ConeGeometry::check() const
   {
-    check_parameter("Structure/cone angle", cone_angle_degrees, "degrees", {0.0, false, 90.0, false});
+    check_parameter("Structure/cone angle", cone_angle_degrees, "degrees", ValidRange::open(0.0, 90.0));
     check_parameter("Structure/waterline diameter", waterline_diameter, "m", ValidRange::positive());
     check_parameter("Structure/neck depth", neck_depth, "m", ValidRange::positive());
     check_parameter("Structure/height above waterline", height_above_waterline, "m",
                     ValidRange::non_negative());
     const double max_neck = 0.5 * waterline_diameter * std::tan(cone_angle_degrees * pi / 180.0);
     check_parameter("Structure/neck depth", neck_depth, "m (the cone must not close before the neck)",
-                    {0.0, false, max_neck, false});
+                    ValidRange::open(0.0, max_neck));
     check_parameter("Structure/shaft depth", shaft_depth, "m (below the neck)",
-                    {neck_depth, false, HUGE_VAL, false});
+                    ValidRange::open(neck_depth, HUGE_VAL));
   }
 
   double

@@ -25,8 +25,12 @@ namespace floe::structure
     double upper          = HUGE_VAL;
     bool   upper_included = false;
 
-    static ValidRange positive() { return {0.0, false, HUGE_VAL, false}; }
-    static ValidRange non_negative() { return {0.0, true, HUGE_VAL, false}; }
+    static ValidRange open(double a, double b) { return {a, false, b, false}; }               ///< (a, b)
+    static ValidRange closed(double a, double b) { return {a, true, b, true}; }               ///< [a, b]
+    static ValidRange closed_open(double a, double b) { return {a, true, b, false}; }         ///< [a, b)
+    static ValidRange open_closed(double a, double b) { return {a, false, b, true}; }         ///< (a, b]
+    static ValidRange positive() { return open(0.0, HUGE_VAL); }                              ///< (0, inf)
+    static ValidRange non_negative() { return closed_open(0.0, HUGE_VAL); }                   ///< [0, inf)
 
     bool
     contains(const double x) const

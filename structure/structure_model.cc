@@ -40,7 +40,8 @@ namespace floe::structure
   {
     if (time_step_ > 0.0)
       throw std::logic_error("the structure's time step is set once");
-    check_parameter("structure time step", time_step, "s", ValidRange::positive());
+    check_parameter("structure time step (Coupling/steps per exchange x the DEM's Run/time step)", time_step, "s",
+                    ValidRange::positive());
     time_step_ = time_step;
   }
 

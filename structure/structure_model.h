@@ -4,7 +4,8 @@
 // three modes behind one interface. `rigid` builds the cone's mesh and surface only, no
 // finite-element system, and never advances: the coupling steps the DEM alone (the study's
 // set-up), and a prescribed motion of the surface is the DEM wall's own. `elastic` is the full
-// FE model integrated by HHT-alpha / Newmark; `modal` keeps the FE model's first modes. This header speaks Eigen only, so that its users compile without deal.II.
+// FE model integrated by HHT-alpha / Newmark; `modal` keeps the FE model's first modes. This
+// header speaks Eigen only, so that its users compile without deal.II.
 #include "structure/structure_parameters.h"
 
 #include <Eigen/Core>

@@ -39,7 +39,7 @@ namespace floe::structure
   ElasticMaterial::check(const std::string &section) const
   {
     check_parameter(section + "/youngs modulus", youngs_modulus, "Pa", ValidRange::positive());
-    check_parameter(section + "/poisson ratio", poisson_ratio, "", {-1.0, false, 0.5, false});
+    check_parameter(section + "/poisson ratio", poisson_ratio, "", ValidRange::open(-1.0, 0.5));
     check_parameter(section + "/density", density, "kg/m^3", ValidRange::positive());
   }
 
@@ -87,33 +87,34 @@ namespace floe::structure
     const double neck_radius = 0.5 * cone.neck_diameter();
     if (!solid)
       check_parameter(section + "/wall thickness", wall_thickness,
-                      "m (thinner than the shaft's radius)", {0.0, false, neck_radius, false});
-    check_parameter(section + "/cells around", cells_around, "", {6, true, 4096, true});
+                      "m (thinner than the shaft's radius)", ValidRange::open(0.0, neck_radius));
+    check_parameter(section + "/cells around", cells_around, "", ValidRange::closed(6, 4096));
     if (solid && cells_around % 4 != 0)
       throw ParameterError("parameter '" + section + "/cells around' = " + std::to_string(cells_around) +
                            " must be a multiple of 4 for a solid cone (the core of each section is a square)");
-    check_parameter(section + "/cells through thickness", cells_through_thickness, "", {1, true, 16, true});
-    check_parameter(section + "/fe degree", fe_degree, "", {1, true, 4, true});
-    check_parameter(section + "/surface subdivisions", surface_subdivisions, "", {1, true, 64, true});
+    check_parameter(section + "/cells through thickness", cells_through_thickness, "", ValidRange::closed(1, 16));
+    check_parameter(section + "/fe degree", fe_degree, "", ValidRange::closed(1, 4));
+    check_parameter(section + "/surface subdivisions", surface_subdivisions, "", ValidRange::closed(1, 64));
     // A cell must not be much longer than the shortest segment of the profile it meshes, nor so
     // short that the wall's cells become needles.
     const double shortest_segment = std::min(cone.neck_depth, cone.shaft_depth - cone.neck_depth);
     const double wall = solid ? neck_radius : wall_thickness;
     check_parameter(section + "/cell length", cell_length, "m (at most the shaft or neck length)",
-                    {0.05 * wall, true, shortest_segment, true});
-    const double circumferential = 2.0 * M_PI * neck_radius / cells_around;
-    check_parameter(section + "/cells around (the ratio of the cell width round the neck to the wall "
-                              "thickness; raise cells around)",
-                    circumferential / wall, "", {0.0, false, 50.0, true});
+                    ValidRange::closed(0.05 * wall, shortest_segment));
+    // Cells round the neck at most this many wall thicknesses wide [-], or they turn into plates.
+    constexpr double max_cell_width_per_wall = 50.0;
+    const double     min_cells_around        = std::ceil(2.0 * M_PI * neck_radius / (max_cell_width_per_wall * wall));
+    check_parameter(section + "/cells around", cells_around,
+                    "(cells round the neck at most 50 wall thicknesses wide)", ValidRange::closed(min_cells_around, 4096));
     material.check(section);
     check_parameter(section + "/foundation stiffness", foundation_stiffness, "Pa/m",
                     ValidRange::non_negative());
     check_parameter(section + "/top mass", top_mass, "kg", ValidRange::non_negative());
-    check_parameter(section + "/damping ratio 1", damping.ratio_1, "", {0.0, true, 1.0, false});
-    check_parameter(section + "/damping ratio 2", damping.ratio_2, "", {0.0, true, 1.0, false});
+    check_parameter(section + "/damping ratio 1", damping.ratio_1, "", ValidRange::closed_open(0.0, 1.0));
+    check_parameter(section + "/damping ratio 2", damping.ratio_2, "", ValidRange::closed_open(0.0, 1.0));
     check_parameter(section + "/damping frequency 1", damping.frequency_1, "Hz", ValidRange::non_negative());
     check_parameter(section + "/damping frequency 2", damping.frequency_2, "Hz", ValidRange::non_negative());
-    check_parameter(section + "/hht alpha", integration.hht_alpha, "", {0.0, true, 1.0 / 3.0, true});
-    check_parameter(section + "/modes", n_modes, "", {1, true, 200, true});
+    check_parameter(section + "/hht alpha", integration.hht_alpha, "", ValidRange::closed(0.0, 1.0 / 3.0));
+    check_parameter(section + "/modes", n_modes, "", ValidRange::closed(1, 200));
   }
 } // namespace floe::structure

@@ -43,7 +43,9 @@ namespace floe::structure
   /// Rayleigh damping C = a M + b K fitted to two damping ratios at two frequencies.
   struct RayleighDamping
   {
-    double ratio_1 = 0.02, ratio_2 = 0.02;       ///< zeta at f_1 and f_2 [-], in [0, 1)
+    /// zeta at f_1 and f_2 [-], in [0, 1). 2 %: a welded steel structure in water is usually put at
+    /// 1–3 % of critical; a scene sets its own, and 0 leaves the structure undamped.
+    double ratio_1 = 0.02, ratio_2 = 0.02;
     double frequency_1 = 0.0, frequency_2 = 0.0; ///< [Hz]; 0: the first / second natural frequency
 
     /// a [1/s] and b [s] for the given frequencies [Hz] (both > 0 and distinct, or equal ratios).

@@ -6,6 +6,12 @@
 
 namespace floe::cases
 {
+  namespace
+  {
+    /// Bumped whenever what the run section holds changes (1: the monitors' states, floe 0.3).
+    constexpr std::uint32_t run_section_layout = 1;
+  } // namespace
+
   Checkpoints::Checkpoints(Simulation &simulation, const std::filesystem::path &folder, const double interval,
                            std::vector<Monitor *> monitors, RunClock &clock)
     : simulation_(simulation)
@@ -26,6 +32,7 @@ namespace floe::cases
   Checkpoints::archive_run(dem::StateArchive &archive)
   {
     archive.section("run", [&] {
+      archive.same(run_section_layout, "the layout of the run section (the version of floe that wrote it)");
       clock_.archive_state(archive);
       archive_state(archive);
       for (Monitor *m : monitors_)

@@ -1,9 +1,10 @@
 #pragma once
 // checkpoint.bin: the whole state of a run, every Run/checkpoint interval of simulated time and
 // whenever the run is interrupted, written through a temporary file and a rename, so that a
-// checkpoint is whole or absent. It holds the DEM system's state, then a "run" section with the
-// run's clock and every monitor's state (in the order the run lists them), then the coupling's
-// and the structure's. read() takes it back into a run built from the same scene.
+// checkpoint is whole or absent. It holds the DEM system's state, then a "run" section (its
+// layout's version, the run's clock, the next checkpoint time, and every other monitor's state
+// in the order the run lists them), then the coupling's and the structure's. read() takes it
+// back into a run built from the same scene.
 #include "cases/monitor.h"
 #include "cases/run_clock.h"
 #include "cases/simulation.h"

@@ -20,7 +20,11 @@ namespace floe::cases
     void start() override;
     void sample() override;
     void archive_state(dem::StateArchive &archive) override;
-    void flush() override { writer_->flush(); }
+    void flush() override
+    {
+      if (writer_)
+        writer_->flush();
+    }
     void finish(nlohmann::ordered_json &) override { flush(); }
 
   protected:

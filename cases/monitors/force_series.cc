@@ -40,7 +40,8 @@ namespace floe::cases
     const dem::Vec3 f = wall.total_force(), m = wall.total_moment();
     for (int k = 0; k < 3; ++k)
       force_[k].add(f[k]);
-    return {system.time(), f.x(), f.y(), f.z(), m.x(), m.y(), m.z(), static_cast<double>(system.broken_bonds().size()),
+    return {system.time(), f.x(), f.y(), f.z(), m.x(), m.y(), m.z(),
+            static_cast<double>(system.broken_bonds().size()),
             static_cast<double>(system.particles().size())};
   }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The progress line of a long run, every Run/progress interval of wall time: simulated time and
-// its share of the end time, the step, particle-steps per second since this process started,
+// its share of the end time, the step, particle-steps per second since its first sample in this
+// process (a restart's speed is its own),
 // broken bonds, lost particles and the wall time left at that speed.
 #include "cases/monitor.h"
 #include "cases/simulation.h"

@@ -21,7 +21,7 @@ namespace floe::cases
     const double       wall   = clock_.total_seconds();
     summary["scene"]           = scene_file_;
     summary["parameters_file"] = "scene.prm";
-    summary["version"]         = std::string("floe 0.3.0, deal.II ") + DEAL_II_PACKAGE_VERSION;
+    summary["version"]         = std::string("floe ") + FLOE_VERSION + ", deal.II " + DEAL_II_PACKAGE_VERSION;
     summary["sign_convention"] = "force on the structure, global frame: +x the drift direction, +z up (a "
                                  "downward-breaking cone is pushed up: Fz > 0)";
     summary["moment_reference_point_m"] = {0.0, 0.0, 0.0};
@@ -39,7 +39,7 @@ namespace floe::cases
     summary["structure"]                 = structure();
     ordered_json split{{"dem", 0.0}, {"mapping", 0.0}, {"structure", 0.0}, {"output", 0.0}};
     for (const auto &[phase, seconds] : clock_.phase_seconds())
-      split[phase == "DEM" ? "dem" : phase] = seconds;
+      split[phase] = seconds;
     summary["time_split_s"] = split;
   }
 
@@ -59,8 +59,8 @@ namespace floe::cases
     e["structure_kinetic_J"]                       = i.structure_kinetic;
     e["structure_strain_J"]                        = i.structure_strain;
     e["structure_dissipated_J"]                    = i.structure_dissipated;
-    e["balance"] = "work on the structure = its kinetic + strain energy + what damping dissipated; the mismatch "
-                   "is the interface's lag of one exchange";
+    e["balance"] = "work on the structure = its kinetic + strain energy + what damping dissipated; the mismatch is "
+                   "the interface's lag of one exchange";
     return e;
   }
 
@@ -85,24 +85,25 @@ namespace floe::cases
   RunSummary::print(const ordered_json &summary, const std::string &status, const std::string &folder)
   {
     const auto number = [&](const ordered_json &j, const char *key) { return j.value(key, 0.0); };
+    const auto count  = [&](const char *key) { return summary.value(key, std::size_t(0)); };
     std::printf("%s: %llu steps, %.4g s simulated in %.1f s wall (%.3g particle-steps/s); %zu bonds broken, %zu "
                 "particles lost; output in %s\n",
-                status.c_str(), summary["steps"].get<unsigned long long>(), number(summary, "simulated_time"),
-                number(summary, "wall_seconds"), number(summary, "particle_steps_per_second"),
-                summary["bonds_broken"].get<std::size_t>(), summary["lost_particles"].get<std::size_t>(),
-                folder.c_str());
-    const ordered_json &fx = summary["forces"]["Fx"], &fz = summary["forces"]["Fz"];
+                status.c_str(), static_cast<unsigned long long>(count("steps")), number(summary, "simulated_time"),
+                number(summary, "wall_seconds"), number(summary, "particle_steps_per_second"), count("bonds_broken"),
+                count("lost_particles"), folder.c_str());
+    const ordered_json &fx = summary.at("forces").at("Fx"), &fz = summary.at("forces").at("Fz");
     std::printf("force on the structure [N]: Fx max %.3f mean %.3f std %.3f; Fz max %.3f mean %.3f\n",
                 number(fx, "max"), number(fx, "mean"), number(fx, "std"), number(fz, "max"), number(fz, "mean"));
-    const ordered_json &t = summary["time_split_s"];
+    const ordered_json &t = summary.at("time_split_s");
     std::printf("time [s]: DEM %.2f, mapping %.2f, structure %.2f, output %.2f, total %.2f\n", number(t, "dem"),
                 number(t, "mapping"), number(t, "structure"), number(t, "output"), number(summary, "wall_seconds"));
-    const ordered_json &e = summary["energy"];
+    const ordered_json &e = summary.at("energy");
     if (!e.contains("structure_kinetic_J"))
       return;
     std::printf("energy [J]: work by the ice on the structure %.4g (DEM side) / %.4g (structure side), structure "
                 "kinetic %.4g + strain %.4g, dissipated %.4g\n",
-                number(e, "work_by_ice_on_structure_dem_side_J"), number(e, "work_by_ice_on_structure_structure_side_J"),
-                number(e, "structure_kinetic_J"), number(e, "structure_strain_J"), number(e, "structure_dissipated_J"));
+                number(e, "work_by_ice_on_structure_dem_side_J"),
+                number(e, "work_by_ice_on_structure_structure_side_J"), number(e, "structure_kinetic_J"),
+                number(e, "structure_strain_J"), number(e, "structure_dissipated_J"));
   }
 } // namespace floe::cases

@@ -17,7 +17,6 @@ namespace floe::cases
   public:
     RunSummary(const Simulation &simulation, const RunClock &clock, std::string scene_file);
 
-    void sample() override {}
     void finish(nlohmann::ordered_json &summary) override;
 
     /// The closing lines of a run whose summary is @p summary; @p status: "done" or "stopped".

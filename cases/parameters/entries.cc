@@ -24,7 +24,8 @@ namespace floe::cases
   declare_material(dealii::ParameterHandler &prm, const dem::Material &defaults)
   {
     prm.declare_entry("youngs modulus", default_text(defaults.youngs_modulus), Double(0), "E [Pa], > 0");
-    prm.declare_entry("poisson ratio", default_text(defaults.poisson_ratio), Double(-1, 0.5), "nu [-], in (-1, 0.5)");
+    prm.declare_entry("poisson ratio", default_text(defaults.poisson_ratio), Double(-1, 0.5),
+                      "nu [-], in (-1, 0.5)");
     prm.declare_entry("density", default_text(defaults.density), Double(0), "rho [kg/m^3], > 0");
   }
 

@@ -21,8 +21,10 @@ namespace floe::cases
     declare_material(prm, d.material);
     declare_interaction(prm, d.interaction);
     prm.declare_entry("drift speed", default_text(d.drift_speed), Double(0), "[m/s], along +x");
-    prm.declare_entry("initial gap", default_text(d.initial_gap), Double(0), "sheet front to the structure's waterline [m]");
-    prm.declare_entry("pusher depth", default_text(d.pusher_depth), Double(0), "back strip driven at the drift speed [m]");
+    prm.declare_entry("initial gap", default_text(d.initial_gap), Double(0),
+                      "sheet front to the structure's waterline [m]");
+    prm.declare_entry("pusher depth", default_text(d.pusher_depth), Double(0),
+                      "back strip driven at the drift speed [m]");
     prm.enter_subsection("Bonds");
     prm.declare_entry("tensile strength", default_text(d.bonds.tensile_strength), Double(0),
                       "sigma_max [Pa] (the study's calibration)");

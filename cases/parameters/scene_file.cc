@@ -1,7 +1,7 @@
 // Scene::read: every topic declares its parameters, the scene file is read, the command line's
 // overrides are applied, and every topic parses its values. deal.II's own messages for a bad
 // file or value are cut to their one informative line.
-#include "cases/parameters/coupling_parameters.h"
+#include "cases/parameters/coupling_topic.h"
 #include "cases/scene.h"
 #include "dem/input_error.h"
 
@@ -40,7 +40,8 @@ namespace floe::cases
     const std::pair<const char *, const char *> moved_parameters[] = {
       {"Structure/steps per exchange", "Coupling/steps per exchange"}};
 
-    /// @p message, with where a parameter went if the message says it is not declared and it moved.
+    /// @p message, with where a parameter went if the message says it is not declared and it
+    /// moved: an override names its whole path, a scene file's line only the key.
     std::string
     with_moves(std::string message)
     {
@@ -48,8 +49,9 @@ namespace floe::cases
         return message;
       for (const auto &[old_path, new_path] : moved_parameters)
         {
-          const std::string old_name = std::string(old_path).substr(std::string(old_path).rfind('/') + 1);
-          if (message.find(old_name) != std::string::npos)
+          const std::string key = std::string(old_path).substr(std::string(old_path).rfind('/') + 1);
+          if (message.find(std::string("override '") + old_path) != std::string::npos ||
+              message.find("<" + key + ">") != std::string::npos)
             message += std::string(" ('") + old_path + "' is now '" + new_path + "')";
         }
       return message;

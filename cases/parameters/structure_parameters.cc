@@ -18,7 +18,8 @@ namespace floe::cases
     void
     declare_geometry(ParameterHandler &prm, const structure::StructureParameters &d)
     {
-      prm.declare_entry("cone angle", default_text(d.cone.cone_angle_degrees), Double(0, 90), "from horizontal [degrees]");
+      prm.declare_entry("cone angle", default_text(d.cone.cone_angle_degrees), Double(0, 90),
+                        "from horizontal [degrees]");
       prm.declare_entry("waterline diameter", default_text(d.cone.waterline_diameter), Double(0), "[m]");
       prm.declare_entry("neck depth", default_text(d.cone.neck_depth), Double(0),
                         "below the waterline, where the shaft starts [m]");
@@ -28,16 +29,21 @@ namespace floe::cases
                         "the foundation, below the waterline [m]");
       prm.declare_entry("solid", d.solid ? "true" : "false", Bool(),
                         "a solid cone and shaft instead of a thin wall (cells around: a multiple of 4)");
-      prm.declare_entry("wall thickness", default_text(d.wall_thickness), Double(0), "normal to the wall [m]; unused when solid");
+      prm.declare_entry("wall thickness", default_text(d.wall_thickness), Double(0),
+                        "normal to the wall [m]; unused when solid");
     }
 
     void
     declare_discretization(ParameterHandler &prm, const structure::StructureParameters &d)
     {
-      prm.declare_entry("cells around", std::to_string(d.cells_around), Integer(6, 4096), "finite elements round the axis");
-      prm.declare_entry("cells through thickness", std::to_string(d.cells_through_thickness), Integer(1, 16), "");
-      prm.declare_entry("cell length", default_text(d.cell_length), Double(0), "target element length along the wall [m]");
-      prm.declare_entry("fe degree", std::to_string(d.fe_degree), Integer(1, 4), "Q_p elements; 2 keeps thin walls from locking");
+      prm.declare_entry("cells around", std::to_string(d.cells_around), Integer(6, 4096),
+                        "finite elements round the axis");
+      prm.declare_entry("cells through thickness", std::to_string(d.cells_through_thickness), Integer(1, 16),
+                        "");
+      prm.declare_entry("cell length", default_text(d.cell_length), Double(0),
+                        "target element length along the wall [m]");
+      prm.declare_entry("fe degree", std::to_string(d.fe_degree), Integer(1, 4),
+                        "Q_p elements; 2 keeps thin walls from locking");
       prm.declare_entry("surface subdivisions", std::to_string(d.surface_subdivisions), Integer(1, 64),
                         "DEM triangles: 2 s^2 per wetted FE face (16 x 15 faces, s = 5: 12,000, the study's 11,680)");
     }
@@ -48,8 +54,10 @@ namespace floe::cases
       prm.declare_entry("foundation stiffness", default_text(d.foundation_stiffness), Double(0),
                         "springs at the foundation [Pa/m]; 0: clamped");
       prm.declare_entry("top mass", default_text(d.top_mass), Double(0), "lumped on the top face [kg]");
-      prm.declare_entry("damping ratio 1", default_text(d.damping.ratio_1), Double(0, 1), "Rayleigh: zeta at frequency 1 [-]");
-      prm.declare_entry("damping ratio 2", default_text(d.damping.ratio_2), Double(0, 1), "Rayleigh: zeta at frequency 2 [-]");
+      prm.declare_entry("damping ratio 1", default_text(d.damping.ratio_1), Double(0, 1),
+                        "Rayleigh: zeta at frequency 1 [-]");
+      prm.declare_entry("damping ratio 2", default_text(d.damping.ratio_2), Double(0, 1),
+                        "Rayleigh: zeta at frequency 2 [-]");
       prm.declare_entry("damping frequency 1", default_text(d.damping.frequency_1), Double(0),
                         "[Hz]; 0: the first natural frequency");
       prm.declare_entry("damping frequency 2", default_text(d.damping.frequency_2), Double(0),
@@ -95,8 +103,10 @@ namespace floe::cases
   {
     const StructureParameters d;
     prm.enter_subsection("Structure");
-    prm.declare_entry("surface", d.surface, Selection("cone|stl"), "the wetted surface: the cone, or a rigid STL surface");
-    prm.declare_entry("stl file", d.stl_file, dealii::Patterns::Anything(), "for surface = stl: ASCII or binary STL [m]");
+    prm.declare_entry("surface", d.surface, Selection("cone|stl"),
+                      "the wetted surface: the cone, or a rigid STL surface");
+    prm.declare_entry("stl file", d.stl_file, dealii::Patterns::Anything(),
+                      "for surface = stl: ASCII or binary STL [m]");
     prm.declare_entry("mode", structure::to_string(d.model.mode), Selection("rigid|elastic|modal"),
                       "rigid: fixed surface, no FE system (the study); elastic: full FE model; modal: its first modes");
     declare_geometry(prm, d.model);
@@ -105,7 +115,9 @@ namespace floe::cases
     declare_material(prm, dem::Material{"steel", steel.youngs_modulus, steel.poisson_ratio, steel.density});
     declare_interaction(prm, d.interaction);
     declare_dynamics(prm, d.model);
-    prm.declare_entry("rigid velocity", "0, 0, 0", dealii::Patterns::List(Double(), 3, 3),
+    const dem::Vec3 &v = d.rigid_velocity;
+    prm.declare_entry("rigid velocity", default_text(v.x()) + ", " + default_text(v.y()) + ", " + default_text(v.z()),
+                      dealii::Patterns::List(Double(), 3, 3),
                       "mode = rigid: the surface's prescribed velocity vx, vy, vz [m/s] (0: fixed)");
     prm.leave_subsection();
   }
@@ -118,13 +130,15 @@ namespace floe::cases
     stl_file = prm.get("stl file");
     parse_model(prm, model);
     parse_interaction(prm, interaction);
-    const std::vector<std::string> v = dealii::Utilities::split_string_list(prm.get("rigid velocity"));
+    const std::string              velocity = prm.get("rigid velocity");
+    const std::vector<std::string> v        = dealii::Utilities::split_string_list(velocity);
     rigid_velocity = dem::Vec3(std::stod(v[0]), std::stod(v[1]), std::stod(v[2]));
     prm.leave_subsection();
     if (surface == "stl" && stl_file.empty())
       throw dem::InputError("parameter 'Structure/stl file' is empty, but 'Structure/surface' = stl");
     if (rigid_velocity != dem::Vec3::Zero() && model.mode != structure::StructureMode::rigid)
-      throw dem::InputError("parameter 'Structure/rigid velocity' is set, but 'Structure/mode' = " +
+      throw dem::InputError("parameter 'Structure/rigid velocity' = " + velocity + " m/s is set, but "
+                                                                                   "'Structure/mode' = " +
                             structure::to_string(model.mode) + " (a prescribed motion is for the rigid mode)");
     if (surface == "stl" && model.mode != structure::StructureMode::rigid)
       throw dem::InputError("parameter 'Structure/mode' = " + structure::to_string(model.mode) +

@@ -13,9 +13,9 @@ namespace floe::cases
     const WaterParameters d;
     prm.enter_subsection("Water");
     prm.declare_entry("enabled", d.enabled ? "true" : "false", Bool(), "buoyancy and drag of still water");
-    prm.declare_entry("density", default_text(d.water.density), Double(0), "rho_w [kg/m^3]");
-    prm.declare_entry("drag coefficient", default_text(d.water.drag_coefficient), Double(0), "C_d [-]");
-    prm.declare_entry("rotational drag coefficient", default_text(d.water.rotational_drag_coefficient), Double(0),
+    prm.declare_entry("density", default_text(d.model.density), Double(0), "rho_w [kg/m^3]");
+    prm.declare_entry("drag coefficient", default_text(d.model.drag_coefficient), Double(0), "C_d [-]");
+    prm.declare_entry("rotational drag coefficient", default_text(d.model.rotational_drag_coefficient), Double(0),
                       "C_r [-]");
     prm.leave_subsection();
   }
@@ -25,9 +25,9 @@ namespace floe::cases
   {
     prm.enter_subsection("Water");
     enabled                           = prm.get_bool("enabled");
-    water.density                     = prm.get_double("density");
-    water.drag_coefficient            = prm.get_double("drag coefficient");
-    water.rotational_drag_coefficient = prm.get_double("rotational drag coefficient");
+    model.density                     = prm.get_double("density");
+    model.drag_coefficient            = prm.get_double("drag coefficient");
+    model.rotational_drag_coefficient = prm.get_double("rotational drag coefficient");
     prm.leave_subsection();
   }
 } // namespace floe::cases

@@ -9,7 +9,7 @@ namespace floe::cases
   struct WaterParameters
   {
     bool                 enabled = true; ///< false: a dry scene, the ice on nothing but its pushers
-    dem::WaterParameters water;          ///< rho_w, C_d, C_r
+    dem::WaterParameters model;          ///< rho_w, C_d, C_r
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm);

@@ -1,8 +1,11 @@
 # The cases' units (GoogleTest, against floe_cases), and end-to-end tests of the floe executable.
 floe_test_folder(cases MPI_MAIN LIBS floe_cases)
-add_test(NAME cases.RestartedRunMatchesTheUninterruptedOne
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
-set_tests_properties(cases.RestartedRunMatchesTheUninterruptedOne PROPERTIES LABELS fast TIMEOUT 600)
+foreach(mode elastic rigid)
+  add_test(NAME cases.RestartedRunMatchesTheUninterruptedOne.${mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm
+                   ${mode})
+  set_tests_properties(cases.RestartedRunMatchesTheUninterruptedOne.${mode} PROPERTIES LABELS fast TIMEOUT 600)
+endforeach()
 add_test(NAME cases.DefaultSceneBreaksTheIceWithCroasdaleLoads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_scene_loads.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
 set_tests_properties(cases.DefaultSceneBreaksTheIceWithCroasdaleLoads PROPERTIES LABELS long TIMEOUT 1800)

@@ -3,16 +3,25 @@
 # force and response time series, byte for byte, every row once, and the same summary counts.
 # The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
 # 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
-# structure's state and the coupling window.
-#   restart.sh FLOE SCENE
+# structure's state and the coupling window (MODE elastic); or on the rigid cone moving with a
+# prescribed velocity, which the coupling leaves to the DEM (MODE rigid).
+#   restart.sh FLOE SCENE MODE
 set -uo pipefail
 floe=$1
 scene=$2
+mode=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "Run/threads=1"
-          --set "Ice/width=0.3" --set "Ice/length=0.2" --set "Structure/mode=elastic"
-          --set "Coupling/steps per exchange=3" --set "Run/progress interval=1000")
+          --set "Ice/width=0.3" --set "Ice/length=0.2" --set "Run/progress interval=1000")
+if [ "$mode" == elastic ]; then
+  settings+=(--set "Structure/mode=elastic" --set "Coupling/steps per exchange=3")
+  files=(forces.csv response.csv)
+else
+  # The rigid run is fast: long enough that the kill after its first checkpoint comes mid-run.
+  settings+=(--set "Structure/rigid velocity=-0.05, 0, 0" --set "Run/end time=0.2")
+  files=(forces.csv)
+fi
 
 "$floe" run "$scene" "${settings[@]}" -o "$work/whole" > /dev/null || { echo "the uninterrupted run failed"; exit 1; }
 
@@ -34,7 +43,7 @@ grep -q "interrupted at" "$work/killed.log" || { echo "no interruption message";
 "$floe" run --restart "$work/killed" > /dev/null || { echo "the restart failed"; exit 1; }
 
 failed=0
-for file in forces.csv response.csv; do
+for file in "${files[@]}"; do
   if ! cmp -s "$work/whole/$file" "$work/killed/$file"; then
     echo "$file differs between the uninterrupted and the restarted run"; diff "$work/whole/$file" "$work/killed/$file" | head -5
     failed=1
@@ -44,6 +53,9 @@ for key in particles bonds_broken steps lost_particles; do
   a=$(jq ".$key" "$work/whole/summary.json"); b=$(jq ".$key" "$work/killed/summary.json")
   [ "$a" == "$b" ] || { echo "summary $key: $a vs $b"; failed=1; }
 done
+# The wall time of the restarted run's phases adds up to no more than its whole wall time.
+jq -e '(.time_split_s | add) <= .wall_seconds + 0.5' "$work/killed/summary.json" > /dev/null ||
+  { echo "the restarted run's phases exceed its wall time: $(jq -c '[.time_split_s, .wall_seconds]' "$work/killed/summary.json")"; failed=1; }
 rows=$(($(wc -l < "$work/whole/forces.csv") - 1))
 broken="bonds broken: $(jq .bonds_broken "$work/whole/summary.json")"
 echo "forces.csv: $rows rows identical; $broken"

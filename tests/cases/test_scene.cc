@@ -59,9 +59,9 @@ TEST(SceneParameters, DefaultsAreTheSolversOwn)
   EXPECT_EQ(scene.structure.model.n_modes, model.n_modes);
   EXPECT_EQ(scene.structure.model.mode, model.mode);
   const dem::WaterParameters water;
-  EXPECT_EQ(scene.water.water.density, water.density);
-  EXPECT_EQ(scene.water.water.drag_coefficient, water.drag_coefficient);
-  EXPECT_EQ(scene.water.water.rotational_drag_coefficient, water.rotational_drag_coefficient);
+  EXPECT_EQ(scene.water.model.density, water.density);
+  EXPECT_EQ(scene.water.model.drag_coefficient, water.drag_coefficient);
+  EXPECT_EQ(scene.water.model.rotational_drag_coefficient, water.rotational_drag_coefficient);
   const dem::ParallelBondParameters bonds;
   EXPECT_EQ(scene.ice.bonds.tensile_strength, bonds.tensile_strength);
   EXPECT_EQ(scene.ice.bonds.shear_strength, bonds.shear_strength);
@@ -157,7 +157,7 @@ TEST(IceSheet, FrontStandsTheGapOffTheWaterlineAndFloatsAtItsDraft)
   EXPECT_GT(front, nominal_front - scene.ice.particle_diameter);
   // Archimedes: a sheet of density rho_i floats with rho_i / rho_w of its thickness under water.
   const double thickness = dem::hcp_sheet_thickness(scene.ice.particle_diameter, scene.ice.n_layers);
-  EXPECT_NEAR(bottom, -scene.ice.material.density / scene.water.water.density * thickness, 1e-12);
+  EXPECT_NEAR(bottom, -scene.ice.material.density / scene.water.model.density * thickness, 1e-12);
   // Centred across the drift, within one particle of the width asked for.
   EXPECT_NEAR(y_min + y_max, 0.0, scene.ice.particle_diameter);
   EXPECT_LE(y_max - y_min, scene.ice.width + 1e-12);

@@ -1,4 +1,4 @@
-#include "cases/parameters/coupling_parameters.h"
+#include "cases/parameters/coupling_topic.h"
 
 namespace floe::cases
 {
@@ -7,9 +7,10 @@ namespace floe::cases
   {
     const coupling::CouplingParameters d;
     prm.enter_subsection("Coupling");
-    prm.declare_entry("steps per exchange", std::to_string(d.steps_per_exchange), dealii::Patterns::Integer(1, 100000),
-                      "DEM steps per structural step (elastic and modal): the structure advances once per window "
-                      "of this many DEM steps, under the window's mean load");
+    prm.declare_entry("steps per exchange", std::to_string(d.steps_per_exchange),
+                      dealii::Patterns::Integer(1, d.max_steps_per_exchange),
+                      "DEM steps per structural step (elastic and modal): the structure advances once "
+                      "per window of this many DEM steps, under the window's mean load");
     prm.leave_subsection();
   }
 
