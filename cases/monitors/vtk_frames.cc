@@ -32,11 +32,16 @@ namespace floe::cases
     , particles_(folder, "particles")
     , surface_(folder, "surface")
   {
-    if (const structure::Structure *s = simulation.flexible_structure())
-      {
-        std::filesystem::create_directories(folder_ / "structure");
-        s->write_modes((folder_ / "modes.vtu").string());
-      }
+    if (simulation.flexible_structure())
+      std::filesystem::create_directories(folder_ / "structure");
+  }
+
+  void
+  VtkFrames::start()
+  {
+    if (const structure::Structure *s = simulation_.flexible_structure())
+      s->write_modes((folder_ / "modes.vtu").string());
+    write_frame();
   }
 
   void

@@ -20,7 +20,8 @@ namespace floe::cases
   public:
     VtkFrames(const Simulation &simulation, const std::filesystem::path &folder, double interval);
 
-    void start() override { write_frame(); }
+    /// modes.vtu (a restart keeps the first run's) and the frame at t = 0.
+    void start() override;
     void sample() override;
     void archive_state(dem::StateArchive &archive) override;
 
