@@ -50,7 +50,7 @@ TEST(CylinderWall, RadialPressIsHertzWithTheParticleRadius)
   ParticleStore particles;
   const double  angle = 0.7; // [rad] round the axis
   const Vec3    outward(std::cos(angle), 0.0, std::sin(angle));
-  particles.add(pin.axis_point() + 0.1 * Vec3::UnitY() +
+  particles.add(pin.shape().axis_point + 0.1 * Vec3::UnitY() +
                   (cylinder_radius + radius - overlap) * outward,
                 radius, density, 0);
   pin.update_candidates(particles, 0.5 * radius, {});
@@ -69,7 +69,7 @@ TEST(CylinderWall, BeyondAnEndTheRimIsTouched)
   const double  overlap = 2.0e-5;
   ParticleStore particles;
   // Straight beyond the rim circle along the axis: the nearest point is the rim.
-  particles.add(pin.axis_point() + cylinder_radius * Vec3::UnitX() +
+  particles.add(pin.shape().axis_point + cylinder_radius * Vec3::UnitX() +
                   (half_length + radius - overlap) * Vec3::UnitY(),
                 radius, density, 0);
   pin.update_candidates(particles, 0.5 * radius, {});
@@ -84,11 +84,11 @@ TEST(CylinderWall, ParticlesAwayFromItAreNoCandidates)
   CylinderWall  pin = make_pin();
   ParticleStore particles;
   const double  skin = 0.2 * radius;
-  particles.add(pin.axis_point() + (cylinder_radius + radius + 0.9 * skin) * Vec3::UnitZ(), radius,
+  particles.add(pin.shape().axis_point + (cylinder_radius + radius + 0.9 * skin) * Vec3::UnitZ(), radius,
                 density, 0);
-  particles.add(pin.axis_point() + (cylinder_radius + radius + 1.1 * skin) * Vec3::UnitZ(), radius,
+  particles.add(pin.shape().axis_point + (cylinder_radius + radius + 1.1 * skin) * Vec3::UnitZ(), radius,
                 density, 0);
-  particles.add(pin.axis_point() + (half_length + radius + 1.1 * skin) * Vec3::UnitY(), radius,
+  particles.add(pin.shape().axis_point + (half_length + radius + 1.1 * skin) * Vec3::UnitY(), radius,
                 density, 0);
   pin.update_candidates(particles, skin, {});
   // Oracle: the definition of the candidate list (surface within skin of the lateral surface).

@@ -57,7 +57,7 @@ TEST(PlaneWall, ForceAtAGivenOverlapIsHertz)
   PlaneWall                   wall    = make_plane(normal, interaction);
   const double                overlap = 1.0e-5;
   ParticleStore               particles;
-  particles.add(wall.point() + (radius - overlap) * wall.normal(), radius, density, 0);
+  particles.add(wall.shape().point + (radius - overlap) * wall.shape().normal, radius, density, 0);
   wall.update_candidates(particles, 0.5 * radius, {});
   wall.add_forces(particles, 1.0e-6);
   // Oracle: oracles.md Contact, F = 4/3 Y* sqrt(R) delta^(3/2) along the unit normal (no
@@ -76,7 +76,7 @@ TEST(PlaneWall, SphereRestsAtTheStaticHertzOverlap)
   const InteractionProperties interaction{0.1, 0.3, 0.0};
   PlaneWall                   wall = make_plane(Vec3::UnitZ(), interaction);
   ParticleStore               particles;
-  particles.add(wall.point() + radius * Vec3::UnitZ(), radius, density, 0);
+  particles.add(wall.shape().point + radius * Vec3::UnitZ(), radius, density, 0);
   wall.update_candidates(particles, 0.5 * radius, {});
   const double gravity = 9.81;        // [m/s^2]
   const double dt      = 1.0e-5;      // ~200 steps per contact period (about 2 ms)
@@ -96,7 +96,7 @@ TEST(PlaneWall, SphereRestsAtTheStaticHertzOverlap)
   const double expected = std::pow(3.0 * particles.mass[0] * gravity /
                                      (4.0 * effective_youngs() * std::sqrt(radius)),
                                    2.0 / 3.0);
-  const double overlap = radius - (particles.position[0] - wall.point()).z();
+  const double overlap = radius - (particles.position[0] - wall.shape().point).z();
   EXPECT_NEAR(overlap, expected, 1.0e-9 * expected);
   // Oracle: at rest the wall carries the weight (Newton's third law), to the same tolerance.
   EXPECT_NEAR(wall.total_force().z(), -particles.mass[0] * gravity,
@@ -109,7 +109,7 @@ TEST(PlaneWall, WallFeelsMinusTheForceAndItsMomentAboutTheOrigin)
   const InteractionProperties interaction{0.5, 0.3, 0.1};
   PlaneWall                   wall = make_plane(Vec3::UnitZ(), interaction);
   ParticleStore               particles;
-  particles.add(wall.point() + Vec3(1.0, 2.0, radius - 2.0e-5), radius, density, 0,
+  particles.add(wall.shape().point + Vec3(1.0, 2.0, radius - 2.0e-5), radius, density, 0,
                 Vec3(0.2, -0.1, -0.05));
   particles.angular_velocity[0] = Vec3(3.0, -1.0, 2.0);
   wall.update_candidates(particles, 0.5 * radius, {});
@@ -133,7 +133,7 @@ TEST(PlaneWall, SlidingFrictionIsCappedAtCoulomb)
   PlaneWall                   wall    = make_plane(Vec3::UnitZ(), interaction);
   const double                overlap = 1.0e-5;
   ParticleStore               particles;
-  particles.add(wall.point() + Vec3(0.0, 0.0, radius - overlap), radius, density, 0,
+  particles.add(wall.shape().point + Vec3(0.0, 0.0, radius - overlap), radius, density, 0,
                 Vec3(0.5, 0.0, 0.0));
   wall.update_candidates(particles, 0.5 * radius, {});
   // Held in place (velocity prescribed, position fixed): delta_t grows by v dt a step until the
@@ -160,7 +160,7 @@ TEST(PlaneWall, OnlyTheRelativeVelocityMatters)
   PlaneWall                   moving = make_plane(Vec3::UnitZ(), interaction, v);
   PlaneWall                   still  = make_plane(Vec3::UnitZ(), interaction);
   ParticleStore               a, b;
-  const Vec3 start = moving.point() + Vec3(0.0, 0.0, radius - 1.0e-6);
+  const Vec3 start = moving.shape().point + Vec3(0.0, 0.0, radius - 1.0e-6);
   a.add(start, radius, density, 0);
   b.add(start, radius, density, 0, -v);
   moving.update_candidates(a, 0.5 * radius, {});
@@ -187,7 +187,7 @@ TEST(PlaneWall, HistoryFollowsTheParticlesThroughAReordering)
   PlaneWall     reordered = make_plane(Vec3::UnitZ(), interaction);
   ParticleStore a;
   for (int i = 0; i < 3; ++i)
-    a.add(reference.point() + Vec3(0.05 * i, 0.0, radius - 1.0e-5 * (i + 1)), radius, density, 0,
+    a.add(reference.shape().point + Vec3(0.05 * i, 0.0, radius - 1.0e-5 * (i + 1)), radius, density, 0,
           Vec3(0.01 * (i + 1), 0.02, 0.0));
   ParticleStore b = a;
   reference.update_candidates(a, 0.5 * radius, {});
@@ -230,9 +230,9 @@ TEST(PlaneWall, CandidatesAreTheParticlesWithinTheSkin)
   PlaneWall     wall = make_plane(Vec3::UnitZ(), {0.1, 0.3, 0.0});
   ParticleStore particles;
   const double  skin = 0.2 * radius;
-  particles.add(wall.point() + Vec3(0, 0, radius + 0.9 * skin), radius, density, 0); // inside
-  particles.add(wall.point() + Vec3(0, 0, radius + 1.1 * skin), radius, density, 0); // outside
-  particles.add(wall.point() - Vec3(0, 0, 0.5 * radius), radius, density, 0); // behind: pushed out
+  particles.add(wall.shape().point + Vec3(0, 0, radius + 0.9 * skin), radius, density, 0); // inside
+  particles.add(wall.shape().point + Vec3(0, 0, radius + 1.1 * skin), radius, density, 0); // outside
+  particles.add(wall.shape().point - Vec3(0, 0, 0.5 * radius), radius, density, 0); // behind: pushed out
   wall.update_candidates(particles, skin, {});
   // Oracle: the definition of the candidate list (surface within skin of the solid half-space).
   EXPECT_EQ(wall.n_candidates(), 2u);
