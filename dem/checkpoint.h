@@ -24,7 +24,8 @@ namespace floe::dem
   {
   public:
     /// Bumped whenever the layout of any section changes.
-    static constexpr std::uint32_t format_version = 2; ///< 2: bonds keep 1/L (no L, Rb, stiffness)
+    /// 2: bonds keep 1/L (no L, Rb, stiffness); 3: the scene section names the contact law
+    static constexpr std::uint32_t format_version = 3;
 
     /// An archive writing to @p out; writes the header at once.
     static StateArchive writer(std::ostream &out);

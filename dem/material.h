@@ -1,10 +1,8 @@
 #pragma once
-// Materials and the per-pair contact coefficients mixed from them (physics.md section 2).
-// A scene names a few materials (the ice, the structure's steel, a test plate); the DEM keeps one
-// small table of pair coefficients, computed once at set-up, so that the contact kernels read
-// precomputed numbers and never mix moduli per contact.
+// Materials and the properties of their interaction (physics.md section 2). A scene names a few
+// materials (the ice, the structure's steel, a test plate); the contact law mixes the
+// coefficients of each pair from them once, at set-up (dem/material_table.h).
 #include <string>
-#include <vector>
 
 namespace floe::dem
 {
@@ -33,55 +31,12 @@ namespace floe::dem
     void check(const std::string &pair_name) const;
   };
 
-  /// Hertz–Mindlin coefficients of one pair of materials (physics.md section 2):
-  /// Y*, G*, friction, and the dashpot scales from the restitution's beta.
-  struct HertzMindlinCoefficients
-  {
-    double effective_youngs_modulus = 0.0; ///< Y* [Pa]
-    double effective_shear_modulus  = 0.0; ///< G* [Pa]
-    double friction                 = 0.0; ///< mu [-]
-    double rolling_friction         = 0.0; ///< mu_r [-]
-    /// -2 sqrt(5/6) beta (>= 0) times sqrt(2 Y*) and sqrt(8 G*) [Pa^1/2]: with them the normal and
-    /// tangential dashpots share one square root per contact (gamma = scale sqrt(sqrt(R* d) m*)).
-    double normal_damping_scale     = 0.0;
-    double tangential_damping_scale = 0.0;
+  /// Y* of a pair of materials: 1/Y* = (1-nu_1^2)/Y_1 + (1-nu_2^2)/Y_2 [Pa] (physics.md 2).
+  double effective_youngs_modulus(const Material &a, const Material &b);
 
-    static HertzMindlinCoefficients mix(const Material              &a,
-                                        const Material              &b,
-                                        const InteractionProperties &interaction);
-  };
+  /// G* of a pair of materials: 1/G* = 2(2-nu_1)(1+nu_1)/Y_1 + 2(2-nu_2)(1+nu_2)/Y_2 [Pa].
+  double effective_shear_modulus(const Material &a, const Material &b);
 
   /// beta = ln(e) / sqrt(ln(e)^2 + pi^2) (physics.md section 2); beta <= 0.
   double restitution_damping_beta(double restitution);
-
-  /// The table of pair coefficients between particle materials (indexed by material number).
-  class MaterialTable
-  {
-  public:
-    /// All pairs share @p interaction unless set_interaction() says otherwise.
-    MaterialTable(std::vector<Material> materials, const InteractionProperties &interaction);
-
-    void set_interaction(unsigned int a, unsigned int b, const InteractionProperties &interaction);
-
-    unsigned int n_materials() const { return materials_.size(); }
-    const Material &material(unsigned int m) const { return materials_.at(m); }
-
-    const HertzMindlinCoefficients &
-    pair(const unsigned int a, const unsigned int b) const
-    {
-      return pair_coefficients_[a * materials_.size() + b];
-    }
-
-    /// Whether some pair of particle materials has rolling resistance.
-    bool has_rolling_friction() const;
-
-    /// Coefficients of material @p a against a wall of material @p wall.
-    HertzMindlinCoefficients with_wall(unsigned int                 a,
-                                       const Material              &wall,
-                                       const InteractionProperties &interaction) const;
-
-  private:
-    std::vector<Material>                 materials_;
-    std::vector<HertzMindlinCoefficients> pair_coefficients_;
-  };
 } // namespace floe::dem

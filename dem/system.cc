@@ -332,13 +332,17 @@ namespace floe::dem
     const std::vector<SlotRange> &slabs   = neighbours_.slabs();
     const std::int64_t            n_slabs = slabs.size();
     const std::int64_t            n       = particles_.size();
+    std::visit(
+      [&](const auto &contact) {
 #pragma omp parallel if (n >= min_particles_for_threads)
-    for (std::int64_t colour = 0; colour < 2; ++colour)
-      {
+        for (std::int64_t colour = 0; colour < 2; ++colour)
+          {
 #pragma omp for schedule(dynamic, 1)
-        for (std::int64_t s = colour; s < n_slabs; s += 2)
-          add_slab_forces(slabs[s], broken_per_slab_[s]);
-      }
+            for (std::int64_t s = colour; s < n_slabs; s += 2)
+              add_slab_forces(slabs[s], contact, broken_per_slab_[s]);
+          }
+      },
+      materials_.pairs());
     for (std::vector<BrokenBond> &broken : broken_per_slab_)
       {
         broken_bonds_.insert(broken_bonds_.end(), broken.begin(), broken.end());
@@ -347,9 +351,12 @@ namespace floe::dem
   }
 
   // The slab's pair contacts, then its bonds (those whose first slot lies in it) in one call,
-  // so that the bond kernel works on long runs of bonds.
+  // so that the bond kernel works on long runs of bonds; @p contact is the law and its pair
+  // coefficients.
+  template <class Law>
   void
-  System::add_slab_forces(const SlotRange &slab, std::vector<BrokenBond> &newly_broken)
+  System::add_slab_forces(const SlotRange &slab, const LawTable<Law> &contact,
+                          std::vector<BrokenBond> &newly_broken)
   {
     ParticleStore &p = particles_;
     NeighbourList &list = neighbours_;
@@ -370,12 +377,12 @@ namespace floe::dem
                 list.history[k].setZero();
                 continue;
               }
-            add_particle_contact(p, i, j, separation, std::sqrt(squared),
-                                 materials_.pair(mi, p.material[j]), dt_, list.history[k]);
+            add_particle_contact(p, i, j, separation, std::sqrt(squared), contact.law,
+                                 contact(mi, p.material[j]), dt_, list.history[k]);
           }
       }
     if (bond_model_)
-      bond_model_->apply(bonds_, bond_begin[slab.begin], bond_begin[slab.end], p, materials_, dt_,
+      bond_model_->apply(bonds_, bond_begin[slab.begin], bond_begin[slab.end], p, contact, dt_,
                          time_, newly_broken);
   }
 
@@ -389,24 +396,28 @@ namespace floe::dem
         e.translational += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
         e.rotational += 0.5 / p.inverse_inertia[i] * p.angular_velocity[i].squaredNorm();
       }
-    // (8/15) Y* sqrt(R*) d^(5/2): the work of the Hertz normal force 4/3 Y* sqrt(R*) d^(3/2).
-    const auto hertz_energy = [&](const std::uint32_t i, const std::uint32_t j) {
-      const double overlap = p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm();
-      if (overlap <= 0.0)
-        return 0.0;
-      const double r_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
-      return (8.0 / 15.0) * materials_.pair(p.material[i], p.material[j]).effective_youngs_modulus *
-             std::sqrt(r_star) * std::pow(overlap, 2.5);
-    };
-    for (std::uint32_t i = 0; i + 1 < neighbours_.pair_begin.size(); ++i)
-      for (std::uint32_t k = neighbours_.pair_begin[i]; k < neighbours_.pair_begin[i + 1]; ++k)
-        e.contact += hertz_energy(i, neighbours_.partner[k]);
-    for (std::size_t b = 0; b < bonds_.size(); ++b)
-      {
-        e.contact += hertz_energy(bonds_.first[b], bonds_.second[b]);
-        if (bond_model_)
-          e.bond += bond_model_->strain_energy(bonds_, b, p);
-      }
+    std::visit(
+      [&](const auto &contact) {
+        const auto normal_energy = [&](const std::uint32_t i, const std::uint32_t j) {
+          const double overlap =
+            p.radius[i] + p.radius[j] - (p.position[j] - p.position[i]).norm();
+          if (overlap <= 0.0)
+            return 0.0;
+          const double r_star = p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]);
+          const double m_star = 1.0 / (p.inverse_mass[i] + p.inverse_mass[j]);
+          return contact.law.normal_energy(contact(p.material[i], p.material[j]), r_star, m_star,
+                                           overlap);
+        };
+        for (std::uint32_t i = 0; i + 1 < neighbours_.pair_begin.size(); ++i)
+          for (std::uint32_t k = neighbours_.pair_begin[i]; k < neighbours_.pair_begin[i + 1]; ++k)
+            e.contact += normal_energy(i, neighbours_.partner[k]);
+        for (std::size_t b = 0; b < bonds_.size(); ++b)
+          e.contact += normal_energy(bonds_.first[b], bonds_.second[b]);
+      },
+      materials_.pairs());
+    if (bond_model_)
+      for (std::size_t b = 0; b < bonds_.size(); ++b)
+        e.bond += bond_model_->strain_energy(bonds_, b, p);
     return e;
   }
 
@@ -478,6 +489,7 @@ namespace floe::dem
     archive.same<std::uint64_t>(particles_.size() + n_lost_, "the number of particles");
     archive.same<std::uint64_t>(n_bonds_initial_, "the number of bonds formed");
     archive.same<std::uint64_t>(materials_.n_materials(), "the number of materials");
+    archive.same(materials_.contact_law(), "the contact law");
     archive.same(dt_, "the time step [s]");
     archive.same(skin_, "the skin [m]");
     archive.same<std::uint64_t>(walls_.size(), "the number of walls");

@@ -12,7 +12,7 @@
 // A restart: build the scene again as for the first run, call initialize(), then load_state()
 // with what save_state() wrote; the run goes on as if never interrupted.
 #include "dem/bond/parallel_bond.h"
-#include "dem/material.h"
+#include "dem/material_table.h"
 #include "dem/particles.h"
 #include "dem/search/neighbour_list.h"
 #include "dem/time_step.h"
@@ -60,7 +60,9 @@ namespace floe::dem
     double translational = 0.0; ///< sum 1/2 m v^2
     double rotational    = 0.0; ///< sum 1/2 I w^2
     double bond          = 0.0; ///< bond strain energy
-    double contact       = 0.0; ///< Hertz normal elastic energy, (8/15) Y* sqrt(R*) d^(5/2)
+    /// normal elastic energy of the contacts, by the scene's law (Hertz: (8/15) Y* sqrt(R*)
+    /// d^(5/2), Hooke: k_n d^2 / 2)
+    double contact       = 0.0;
     double total() const { return translational + rotational + bond + contact; }
   };
 
@@ -117,7 +119,7 @@ namespace floe::dem
 
     /// Restores a state written by save_state() into this system, built from the same scene and
     /// initialize()d. A checkpoint of another scene (number of particles, bonds formed,
-    /// materials, walls and their kinds, mesh vertices or triangles, time step, skin) throws
+    /// materials, contact law, walls and their kinds, mesh vertices or triangles, time step, skin) throws
     /// InputError saying what differs, before anything changes; so does a damaged one, after
     /// which the system is unusable.
     void load_state(std::istream &in);
@@ -133,7 +135,9 @@ namespace floe::dem
     void add_body_forces();
     void apply_local_damping();
     void add_pair_and_bond_forces();
-    void add_slab_forces(const SlotRange &slab, std::vector<BrokenBond> &newly_broken);
+    template <class Law>
+    void add_slab_forces(const SlotRange &slab, const LawTable<Law> &contact,
+                         std::vector<BrokenBond> &newly_broken);
     void form_bonds();
 
     ParticleStore                    particles_;

@@ -18,30 +18,26 @@ namespace floe::dem
              (0.1631 * m.poisson_ratio + 0.8766);
     }
 
+    /// The shortest contact time of particle @p i by the law of @p contact (the particle
+    /// materials' pairs): against a particle of its own kind (m* = m/2, R* = R/2) and against
+    /// each wall (m* = m, R* = R, dem/wall/wall_contact.h), with the coefficients of each pair.
+    template <class Law>
     double
-    hertz_time(const double effective_mass, const double effective_radius,
-               const double effective_modulus, const double speed)
-    {
-      return 2.87 * std::pow(effective_mass * effective_mass /
-                               (effective_radius * effective_modulus * effective_modulus * speed),
-                             0.2);
-    }
-
-    /// The shortest Hertz contact time of particle @p i: against a particle of its own kind
-    /// (m* = m/2, R* = R/2) and against each wall (m* = m, R* = R, dem/wall/wall_contact.h),
-    /// with the effective modulus of each pair.
-    double
-    shortest_hertz_time(const ParticleStore &p, const std::size_t i, const MaterialTable &materials,
-                        const std::vector<Wall> &walls, const double speed)
+    shortest_contact_time(const ParticleStore &p, const std::size_t i,
+                          const LawTable<Law> &contact, const std::vector<Wall> &walls,
+                          const double speed)
     {
       const unsigned int m = p.material[i];
-      double shortest = hertz_time(0.5 * p.mass[i], 0.5 * p.radius[i],
-                                   materials.pair(m, m).effective_youngs_modulus, speed);
+      double shortest = contact.law.contact_time(contact(m, m), 0.5 * p.mass[i], 0.5 * p.radius[i],
+                                                 speed);
       for (const Wall &wall : walls)
         {
-          const double modulus = std::visit(
-            [m](const auto &w) { return w.coefficients().at(m).effective_youngs_modulus; }, wall);
-          shortest = std::min(shortest, hertz_time(p.mass[i], p.radius[i], modulus, speed));
+          const auto &against_wall =
+            std::get<LawTable<Law>>(std::visit([](const auto &w) -> const ContactTable & {
+              return w.coefficients();
+            }, wall));
+          shortest = std::min(shortest, contact.law.contact_time(against_wall(m, 0), p.mass[i],
+                                                                 p.radius[i], speed));
         }
       return shortest;
     }
@@ -63,19 +59,27 @@ namespace floe::dem
   {
     require_positive("max_impact_speed", max_impact_speed, "m/s");
     TimeStepLimits limits;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      {
-        const Material &m = materials.material(p.material[i]);
-        limits.rayleigh   = std::min(limits.rayleigh, rayleigh_time(p.radius[i], m));
-        limits.hertz =
-          std::min(limits.hertz, shortest_hertz_time(p, i, materials, walls, max_impact_speed));
-      }
+    std::string    contact_name;
+    std::visit(
+      [&](const auto &contact) {
+        for (std::size_t i = 0; i < p.size(); ++i)
+          {
+            const Material &m = materials.material(p.material[i]);
+            limits.rayleigh   = std::min(limits.rayleigh, rayleigh_time(p.radius[i], m));
+            limits.hertz      = std::min(limits.hertz, shortest_contact_time(p, i, contact, walls,
+                                                                        max_impact_speed));
+          }
+        const std::string law = contact.law.name, symbol = contact.law.contact_time_symbol;
+        limits.contact_time_name = law + " " + symbol;
+        contact_name             = law + " contact time (0.1 " + symbol + ")";
+      },
+      materials.pairs());
     if (bonds && bonds->n_intact() > 0)
       limits.bond = 2.0 / bond_frequency(p, *bonds);
 
-    const std::pair<double, const char *> candidates[] = {
+    const std::pair<double, std::string> candidates[] = {
       {rayleigh_fraction * limits.rayleigh, "Rayleigh (0.2 dt_R)"},
-      {hertz_fraction * limits.hertz, "Hertz contact time (0.1 t_H)"},
+      {contact_time_fraction * limits.hertz, contact_name},
       {bond_fraction * limits.bond, "bond stiffness (0.5 * 2/omega_max)"}};
     for (const auto &[value, name] : candidates)
       if (value < limits.bound)
@@ -95,7 +99,7 @@ namespace floe::dem
     std::ostringstream message;
     message << "parameter 'time_step' = " << dt << " s exceeds the stable bound " << bound
             << " s set by the " << binding << " limit (Rayleigh dt_R = " << rayleigh
-            << " s, Hertz t_H = " << hertz << " s, bond 2/omega_max = " << bond
+            << " s, " << contact_time_name << " = " << hertz << " s, bond 2/omega_max = " << bond
             << " s); use a time step in (0, " << bound << "] s";
     throw InputError(message.str());
   }

@@ -2,7 +2,7 @@
 // The time-step limits of physics.md section 6, computed from the scene, and the rule that turns
 // them into a bound that a user's step may not exceed and a default step.
 #include "dem/bond/parallel_bond.h"
-#include "dem/material.h"
+#include "dem/material_table.h"
 #include "dem/particles.h"
 #include "dem/wall/wall.h"
 
@@ -11,12 +11,14 @@
 namespace floe::dem
 {
   /// Fractions of each limit that the bound allows. The Rayleigh fraction is the study's rule
-  /// (dt <= 0.2 dt_R); the Hertz fraction is LIGGGHTS's check (10 % of the contact time); the
+  /// (dt <= 0.2 dt_R); the contact-time fraction is LIGGGHTS's check (10 % of the Hertz contact
+  /// time), applied to the contact time of the scene's law (for Hooke, 10 % of
+  /// t_c = pi / sqrt(k_n/m* - gamma^2): ten steps per collision, as for Hertz); the
   /// bond limit is the linear stability limit 2 / omega_max of velocity Verlet
   /// (dem/bond/bond_frequency.h), so a fraction of 1 is the edge of stability of the undamped
   /// lattice, and 0.5 leaves room for the damping and the contact stiffness acting with it.
   constexpr double rayleigh_fraction    = 0.2;
-  constexpr double hertz_fraction       = 0.1;
+  constexpr double contact_time_fraction = 0.1;
   constexpr double bond_fraction        = 0.5;
   /// omega_max is the Lanczos estimate times this factor [-] (it approaches the true value from
   /// below, within 1 % when it stops), capped by the rigorous bond-by-bond bound.
@@ -27,9 +29,11 @@ namespace floe::dem
   struct TimeStepLimits
   {
     double rayleigh = HUGE_VAL; ///< dt_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), smallest [s]
-    /// t_H = 2.87 (m*^2 / (R* Y*^2 v_max))^0.2, smallest over the particle–particle pairs of a
-    /// kind (m* = m/2, R* = R/2) and the particle–wall pairs (m* = m, R* = R) [s]
+    /// The contact time of the scene's law, smallest over the particle–particle pairs of a kind
+    /// (m* = m/2, R* = R/2) and the particle–wall pairs (m* = m, R* = R) [s]: for Hertz
+    /// t_H = 2.87 (m*^2 / (R* Y*^2 v_max))^0.2, for Hooke t_c = pi / sqrt(k_n/m* - gamma^2)
     double hertz    = HUGE_VAL;
+    std::string contact_time_name = "Hertz t_H"; ///< the law and the symbol of `hertz`
     /// 2 / omega_max of the bonded lattice, omega_max 1.05 x the Lanczos estimate and at most the
     /// bond-by-bond bound (dem/bond/bond_frequency.h) [s]; infinite without intact bonds
     double bond     = HUGE_VAL;

@@ -6,6 +6,11 @@
 #include "dem/permute.h"
 
 #include <algorithm>
+#include <cstring>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <variant>
 
 namespace floe::dem
 {
@@ -85,18 +90,24 @@ namespace floe::dem
     /// One block of bonds, bond k of the block in lane k: what the bond law needs of its two
     /// particles, gathered from the ParticleStore, and what it gives back to them. Gathering
     /// first lets the law run over the lanes as one vectorised loop; the sums into the particles
-    /// come after it, bond by bond, because two bonds of a block may share a particle.
+    /// come after it, bond by bond, because two bonds of a block may share a particle. The
+    /// pair's coefficients of the contact law @p Law (plain doubles) are kept one array per field.
+    template <class Law>
     struct BondLanes
     {
+      using Coefficients = typename Law::Coefficients;
+      static constexpr std::size_t n_coefficients = sizeof(Coefficients) / sizeof(double);
+      static_assert(std::is_trivially_copyable_v<Coefficients> &&
+                      sizeof(Coefficients) == n_coefficients * sizeof(double),
+                    "a contact law's coefficients are plain doubles");
+
       // Gathered from the particles.
       Lanes3        separation;          ///< x_j - x_i [m]
       Lanes3        velocity_difference; ///< v_j - v_i [m/s]
       Lanes3        spin_i, spin_j;      ///< w_i, w_j [rad/s]
       Lanes<double> radius_i, radius_j;  ///< [m]
       Lanes<double> inverse_mass_i, inverse_mass_j; ///< [1/kg]
-      // The pair's Hertz–Mindlin coefficients, one array per field.
-      Lanes<double> effective_youngs_modulus, effective_shear_modulus, friction, rolling_friction,
-                    normal_damping_scale, tangential_damping_scale;
+      double        coefficients[n_coefficients][block_size]; ///< field f of lane k at [f][k]
       // Given back.
       Lanes3        force_on_j;             ///< [N]; i gets minus it
       Lanes3        torque_on_i, torque_on_j; ///< [N m]
@@ -109,7 +120,7 @@ namespace floe::dem
       /// scene has several particle materials (with one, fill_coefficients() set them once).
       void
       gather(const BondStore &bonds, const std::size_t begin, const std::size_t n,
-             const ParticleStore &p, const MaterialTable &materials)
+             const ParticleStore &p, const LawTable<Law> &table)
       {
         for (std::size_t k = 0; k < n; ++k)
           {
@@ -127,29 +138,44 @@ namespace floe::dem
             inverse_mass_i[k] = p.inverse_mass[i];
             inverse_mass_j[k] = p.inverse_mass[j];
           }
-        if (materials.n_materials() > 1)
+        if (table.n_columns > 1)
           for (std::size_t k = 0; k < n; ++k)
-            set_coefficients(k, materials.pair(p.material[bonds.first[begin + k]],
-                                               p.material[bonds.second[begin + k]]));
+            set_coefficients(k, table(p.material[bonds.first[begin + k]],
+                                      p.material[bonds.second[begin + k]]));
       }
 
       /// Sets every lane's coefficients to those of the scene's one material pair.
       void
-      fill_coefficients(const MaterialTable &materials)
+      fill_coefficients(const LawTable<Law> &table)
       {
-        for (std::size_t k = 0; k < block_size; ++k)
-          set_coefficients(k, materials.pair(0, 0));
+        double fields[n_coefficients];
+        std::memcpy(fields, &table(0, 0), sizeof(fields));
+        for (std::size_t f = 0; f < n_coefficients; ++f)
+          for (std::size_t k = 0; k < block_size; ++k)
+            coefficients[f][k] = fields[f];
       }
 
       void
-      set_coefficients(const std::size_t k, const HertzMindlinCoefficients &c)
+      set_coefficients(const std::size_t k, const Coefficients &c)
       {
-        effective_youngs_modulus[k] = c.effective_youngs_modulus;
-        effective_shear_modulus[k]  = c.effective_shear_modulus;
-        friction[k]                 = c.friction;
-        rolling_friction[k]         = c.rolling_friction;
-        normal_damping_scale[k]     = c.normal_damping_scale;
-        tangential_damping_scale[k] = c.tangential_damping_scale;
+        double fields[n_coefficients];
+        std::memcpy(fields, &c, sizeof(c));
+        for (std::size_t f = 0; f < n_coefficients; ++f)
+          coefficients[f][k] = fields[f];
+      }
+
+      /// The coefficients of lane @p k, field by field in their order of declaration.
+      Coefficients
+      lane_coefficients(const std::size_t k) const
+      {
+        return lane_coefficients(k, std::make_index_sequence<n_coefficients>());
+      }
+
+      template <std::size_t... f>
+      Coefficients
+      lane_coefficients(const std::size_t k, std::index_sequence<f...>) const
+      {
+        return Coefficients{coefficients[f][k]...};
       }
     };
 
@@ -175,19 +201,19 @@ namespace floe::dem
                                          : BondState::broken_shear);
     }
 
-    /// The bond law of physics.md section 3 and the pair's Hertz contact, lane by lane over the
-    /// @p n bonds from @p begin: reads the gathered lanes and the bonds' shear force, moments and
+    /// The bond law of physics.md section 3 and the pair's contact by @p law, lane by lane over
+    /// the @p n bonds from @p begin: reads the gathered lanes and the bonds' shear force, moments and
     /// contact history, writes those back and the loads and failures into the lanes. With
     /// @p with_rolling the contact adds its rolling resistance. `ivdep` rather than `omp simd`:
     /// OpenMP's lowering, which comes before inlining, would keep every local that a call takes
     /// by reference in memory lane by lane, and GCC 12 then does not vectorise the loop. The
     /// lanes of pairs apart and of broken bonds are computed and then discarded by selects (never
     /// multiplied by 0), so that a 0/0 there stays out of the results; this needs IEEE
-    /// arithmetic (no -ffast-math).
-    template <bool with_rolling>
+    /// arithmetic (no -ffast-math). A law whose force takes a power (Hooke) is not vectorised.
+    template <bool with_rolling, class Law>
     void
-    bond_law(BondLanes &lanes, BondStore &bonds, const std::size_t begin, const std::size_t n,
-             const ParallelBondParameters &parameters, const double dt)
+    bond_law(BondLanes<Law> &lanes, const Law &law, BondStore &bonds, const std::size_t begin,
+             const std::size_t n, const ParallelBondParameters &parameters, const double dt)
     {
       const double        *inverse_length  = bonds.inverse_length.data() + begin;
       double              *shear_force     = bonds.shear_force_on_second[begin].data();
@@ -209,18 +235,13 @@ namespace floe::dem
           const LaneVec3 spin_j     = lane(lanes.spin_j, k);
           const LaneVec3 velocity_difference = lane(lanes.velocity_difference, k);
 
-          // The pair's Hertz contact (physics.md section 2), zero unless the two overlap.
+          // The pair's contact (physics.md section 2), zero unless the two overlap.
           const double   overlap  = radius_i + radius_j - distance;
           const bool     touching = overlap > 0.0;
-          const HertzMindlinCoefficients c{lanes.effective_youngs_modulus[k],
-                                           lanes.effective_shear_modulus[k],
-                                           lanes.friction[k],
-                                           lanes.rolling_friction[k],
-                                           lanes.normal_damping_scale[k],
-                                           lanes.tangential_damping_scale[k]};
+          const typename Law::Coefficients c = lanes.lane_coefficients(k);
           LaneVec3 history = interleaved(contact_history, k);
           LaneVec3 contact_force_on_i, torque_on_i, torque_on_j;
-          pair_contact_load(c, radius_i, radius_j, lanes.inverse_mass_i[k], lanes.inverse_mass_j[k],
+          pair_contact_load(law, c, radius_i, radius_j, lanes.inverse_mass_i[k], lanes.inverse_mass_j[k],
                             normal, touching ? overlap : 0.0, velocity_difference, spin_i, spin_j,
                             with_rolling, dt, history, contact_force_on_i, torque_on_i,
                             torque_on_j);
@@ -278,8 +299,9 @@ namespace floe::dem
 
     /// Adds the loads of the lanes to the particles. The bonds come sorted by first particle, so
     /// the loads on a first particle are summed over its run of bonds and added once.
+    template <class Law>
     void
-    add_loads(const BondLanes &lanes, const BondStore &bonds, const std::size_t begin,
+    add_loads(const BondLanes<Law> &lanes, const BondStore &bonds, const std::size_t begin,
               const std::size_t n, ParticleStore &p)
     {
       std::uint32_t run_particle = bonds.first[begin];
@@ -308,23 +330,24 @@ namespace floe::dem
     }
   } // namespace
 
+  template <class Law>
   void
   ParallelBondModel::apply(BondStore &bonds, const std::size_t begin, const std::size_t end,
-                           ParticleStore &p, const MaterialTable &materials, const double dt,
+                           ParticleStore &p, const LawTable<Law> &contact, const double dt,
                            const double time, std::vector<BrokenBond> &broken) const
   {
-    const bool with_rolling = materials.has_rolling_friction();
-    BondLanes  lanes;
-    if (materials.n_materials() == 1)
-      lanes.fill_coefficients(materials);
+    const bool     with_rolling = contact.has_rolling_friction();
+    BondLanes<Law> lanes;
+    if (contact.n_columns == 1)
+      lanes.fill_coefficients(contact);
     for (std::size_t block_begin = begin; block_begin < end; block_begin += block_size)
       {
         const std::size_t n = std::min(block_size, end - block_begin);
-        lanes.gather(bonds, block_begin, n, p, materials);
+        lanes.gather(bonds, block_begin, n, p, contact);
         if (with_rolling)
-          bond_law<true>(lanes, bonds, block_begin, n, parameters_, dt);
+          bond_law<true>(lanes, contact.law, bonds, block_begin, n, parameters_, dt);
         else
-          bond_law<false>(lanes, bonds, block_begin, n, parameters_, dt);
+          bond_law<false>(lanes, contact.law, bonds, block_begin, n, parameters_, dt);
         add_loads(lanes, bonds, block_begin, n, p);
         for (std::size_t k = 0; k < n; ++k)
           if (lanes.failure[k] != static_cast<std::int64_t>(BondState::intact))
@@ -332,6 +355,20 @@ namespace floe::dem
                            broken);
       }
   }
+
+  namespace
+  {
+    /// The addresses of apply() for every law of ContactLaw: kept (`used`) although nothing
+    /// reads them, so that this file compiles apply() for each law.
+    template <class... Laws>
+    constexpr auto
+    apply_for_every_law(std::variant<Laws...> *)
+    {
+      return std::make_tuple(&ParallelBondModel::apply<Laws>...);
+    }
+    [[gnu::used]] const auto apply_instances =
+      apply_for_every_law(static_cast<ContactLaw *>(nullptr));
+  } // namespace
 
   void
   ParallelBondModel::record_failure(BondStore &bonds, const std::size_t b, const BondState mode,

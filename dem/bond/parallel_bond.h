@@ -4,14 +4,15 @@
 // carries a normal force (from the change of centre distance), a shear force, a twisting and a
 // bending moment (updated incrementally from the relative motion of one step and rotated with the
 // bond axis), and breaks for good when tension + bending or shear + twist reaches its strength.
-// The Hertz contact of a bonded pair, active while the two overlap, is evaluated here too, so
+// The contact of a bonded pair (the scene's contact law), active while the two overlap, is
+// evaluated here too, so
 // that bonded pairs stay out of the contact search. A broken bond keeps only that contact (from
 // the step after it broke, its shear force and moments are zero) until the next neighbour-list
 // rebuild, when the pair passes to the contact search with its history. The law runs on blocks
 // of bonds, one bond per SIMD lane (parallel_bond.cc): gather the two particles of each, apply
 // the law to the whole block in one vectorised loop, then add the loads to the particles.
 #include "dem/contact/pair_history.h"
-#include "dem/material.h"
+#include "dem/contact/contact_law.h"
 #include "dem/particles.h"
 #include "dem/vector.h"
 
@@ -128,7 +129,7 @@ namespace floe::dem
     std::vector<Vec3>          shear_force_on_second;    ///< F_s, acting on `second` [N]
     std::vector<double>        twisting_moment;          ///< M_t about the axis first->second, on `second` [N m]
     std::vector<Vec3>          bending_moment_on_second; ///< M_b, on `second` [N m]
-    std::vector<Vec3>          contact_history;          ///< delta_t of the pair's Hertz contact [m]
+    std::vector<Vec3>          contact_history;          ///< delta_t of the pair's contact [m]
     std::vector<BondState>     state;
 
   private:
@@ -152,10 +153,12 @@ namespace floe::dem
     double strain_energy(const BondStore &bonds, std::size_t b, const ParticleStore &particles) const;
 
     /// Forces and moments of the intact bonds among [@p begin, @p end), added to both particles
-    /// of each; the Hertz contact of every pair of the range where the two overlap (coefficients
-    /// from @p materials). The bonds that break in this step are marked and appended to @p broken.
+    /// of each; the contact of every pair of the range where the two overlap (the law and the
+    /// coefficients of the particle materials' pairs in @p contact). The bonds that break in
+    /// this step are marked and appended to @p broken. Compiled for every law of ContactLaw.
+    template <class Law>
     void apply(BondStore &bonds, std::size_t begin, std::size_t end, ParticleStore &particles,
-               const MaterialTable &materials, double dt, double time,
+               const LawTable<Law> &contact, double dt, double time,
                std::vector<BrokenBond> &broken) const;
 
   private:

@@ -1,14 +1,16 @@
 #pragma once
-// The Hertz–Mindlin contact between two particles, applied to both. pair_contact_load() is the
-// contact geometry and law of a pair (templated over Vec3 and LaneVec3, see vector.h); the
-// contact kernel of unbonded pairs calls it through add_particle_contact(), and the bond kernel
-// lane by lane for the contact part of a bonded pair, so that its formulas live in one place.
-#include "dem/contact/hertz_mindlin.h"
+// The contact between two particles, applied to both. pair_contact_load() is the contact
+// geometry of a pair and the scene's contact law (templated over the law, see contact_law.h, and
+// over Vec3 and LaneVec3, see vector.h); the contact kernel of unbonded pairs calls it through
+// add_particle_contact(), and the bond kernel lane by lane for the contact part of a bonded pair,
+// so that its formulas live in one place.
+#include "dem/contact/contact_force.h"
 #include "dem/particles.h"
 
 namespace floe::dem
 {
-  /// The contact of particles i and j (physics.md section 2): the force on i (j gets minus it)
+  /// The contact of particles i and j by @p law with the pair's coefficients @p c (physics.md
+  /// section 2): the force on i (j gets minus it)
   /// and the torques on both; the contact point lies half the overlap inside each surface. The
   /// loads come out through references, not as one struct, which the compiler would keep in
   /// memory in the bond kernel's lane loop (and then not vectorise it).
@@ -17,24 +19,25 @@ namespace floe::dem
   /// @param velocity_difference  v_j - v_i [m/s]
   /// @param with_rolling         whether to add the rolling resistance of @p c
   /// @param history              the pair's tangential displacement [m], updated
-  template <class V>
+  template <class Law, class V>
   inline void
-  pair_contact_load(const HertzMindlinCoefficients &c,
-                    const double                    radius_i,
-                    const double                    radius_j,
-                    const double                    inverse_mass_i,
-                    const double                    inverse_mass_j,
-                    const V                        &normal,
-                    const double                    overlap,
-                    const V                        &velocity_difference,
-                    const V                        &spin_i,
-                    const V                        &spin_j,
-                    const bool                      with_rolling,
-                    const double                    dt,
-                    V                              &history,
-                    V                              &force_on_i,
-                    V                              &torque_on_i,
-                    V                              &torque_on_j)
+  pair_contact_load(const Law                        &law,
+                    const typename Law::Coefficients &c,
+                    const double                      radius_i,
+                    const double                      radius_j,
+                    const double                      inverse_mass_i,
+                    const double                      inverse_mass_j,
+                    const V                          &normal,
+                    const double                      overlap,
+                    const V                          &velocity_difference,
+                    const V                          &spin_i,
+                    const V                          &spin_j,
+                    const bool                        with_rolling,
+                    const double                      dt,
+                    V                                &history,
+                    V                                &force_on_i,
+                    V                                &torque_on_i,
+                    V                                &torque_on_j)
   {
     // The contact point lies at a_i n from i's centre and at -a_j n from j's.
     const double arm_i            = radius_i - 0.5 * overlap;
@@ -44,8 +47,8 @@ namespace floe::dem
     // The velocity of i's contact point minus j's: w_i x a_i n + w_j x a_j n - (v_j - v_i).
     const V relative_velocity =
       V(V(arm_i * spin_i + arm_j * spin_j).cross(normal)) - velocity_difference;
-    const ContactForceOf<V> f = hertz_mindlin_force(c, overlap, effective_radius, effective_mass,
-                                                    normal, relative_velocity, dt, history);
+    const ContactForceOf<V> f =
+      law(c, overlap, effective_radius, effective_mass, normal, relative_velocity, dt, history);
     // a_i n x F on i; j's arm -a_j n and force -F give a_j n x F.
     const V normal_cross_force = normal.cross(f.force);
     force_on_i  = f.force;
@@ -60,26 +63,30 @@ namespace floe::dem
       }
   }
 
-  /// Adds the contact of slots i and j to their forces and torques (physics.md section 2).
+  /// Adds the contact of slots i and j by @p law with the pair's coefficients @p c to their
+  /// forces and torques (physics.md section 2).
   /// @param separation        x_j - x_i [m]
   /// @param distance          |x_j - x_i| [m], below R_i + R_j
   /// @param history           the pair's tangential displacement [m], updated
+  template <class Law>
   inline void
-  add_particle_contact(ParticleStore                  &p,
-                       const std::uint32_t             i,
-                       const std::uint32_t             j,
-                       const Vec3                     &separation,
-                       const double                    distance,
-                       const HertzMindlinCoefficients &c,
-                       const double                    dt,
-                       Vec3                           &history)
+  add_particle_contact(ParticleStore                    &p,
+                       const std::uint32_t               i,
+                       const std::uint32_t               j,
+                       const Vec3                       &separation,
+                       const double                      distance,
+                       const Law                        &law,
+                       const typename Law::Coefficients &c,
+                       const double                      dt,
+                       Vec3                             &history)
   {
     Vec3 force_on_i, torque_on_i, torque_on_j;
-    pair_contact_load<Vec3>(c, p.radius[i], p.radius[j], p.inverse_mass[i], p.inverse_mass[j],
-                            separation / distance, p.radius[i] + p.radius[j] - distance,
-                            p.velocity[j] - p.velocity[i], p.angular_velocity[i],
-                            p.angular_velocity[j], c.rolling_friction > 0.0, dt, history,
-                            force_on_i, torque_on_i, torque_on_j);
+    pair_contact_load<Law, Vec3>(law, c, p.radius[i], p.radius[j], p.inverse_mass[i],
+                                 p.inverse_mass[j], separation / distance,
+                                 p.radius[i] + p.radius[j] - distance,
+                                 p.velocity[j] - p.velocity[i], p.angular_velocity[i],
+                                 p.angular_velocity[j], c.rolling_friction > 0.0, dt, history,
+                                 force_on_i, torque_on_i, torque_on_j);
     p.force[i] += force_on_i;
     p.force[j] -= force_on_i;
     p.torque[i] += torque_on_i;

@@ -17,7 +17,7 @@
 // Call order: prepare() once; update_candidates() at every neighbour-list rebuild (and whenever
 // needs_update() says so); add_forces() then move() every step.
 #include "dem/checkpoint.h"
-#include "dem/material.h"
+#include "dem/material_table.h"
 #include "dem/particles.h"
 #include "dem/vector.h"
 #include "dem/wall/wall_contact.h"
@@ -53,8 +53,8 @@ namespace floe::dem
 
     /// Coefficients of each particle material against this wall; once, before add_forces().
     void prepare(const MaterialTable &materials);
-    /// The coefficients of each particle material against this wall, from prepare().
-    const std::vector<HertzMindlinCoefficients> &coefficients() const { return coefficients_; }
+    /// The law and its coefficients of each particle material against this wall, from prepare().
+    const ContactTable &coefficients() const { return coefficients_; }
 
     /// Candidates: the particles whose surface is within @p skin [m] of the wall. Keeps the
     /// tangential history of those that remain, mapped through @p old_to_new (old slot -> new
@@ -101,7 +101,7 @@ namespace floe::dem
     Shape                                 shape_;
     Vec3                                  reference_at_update_;
     bool                                  updated_ = false;
-    std::vector<HertzMindlinCoefficients> coefficients_;
+    ContactTable                          coefficients_;
     SingleContactCandidates               candidates_;
   };
 
@@ -123,7 +123,7 @@ namespace floe::dem
   void
   AnalyticWall<Shape>::prepare(const MaterialTable &materials)
   {
-    coefficients_ = wall_coefficients(materials, parameters_.material, parameters_.interaction);
+    coefficients_ = materials.with_wall(parameters_.material, parameters_.interaction);
   }
 
   template <class Shape>
@@ -149,8 +149,12 @@ namespace floe::dem
   void
   AnalyticWall<Shape>::add_forces(ParticleStore &particles, const double dt)
   {
-    candidates_.add_forces(particles, coefficients_, parameters_.velocity, dt,
-                           [this](const Vec3 &centre) { return shape_.geometry(centre); });
+    std::visit(
+      [&](const auto &table) {
+        candidates_.add_forces(particles, table, parameters_.velocity, dt,
+                               [this](const Vec3 &centre) { return shape_.geometry(centre); });
+      },
+      coefficients_);
   }
 
   template <class Shape>

@@ -343,7 +343,7 @@ namespace floe::dem
   void
   TriangleMeshWall::prepare(const MaterialTable &materials)
   {
-    coefficients_ = wall_coefficients(materials, material_, interaction_);
+    coefficients_ = materials.with_wall(material_, interaction_);
   }
 
   TriangleMeshWall::Contact
@@ -442,30 +442,36 @@ namespace floe::dem
   void
   TriangleMeshWall::add_forces(ParticleStore &particles, const double dt)
   {
-    assert(!coefficients_.empty() && "prepare() must come before add_forces()");
     contacts_.swap(previous_contacts_);
     n_contacts_.swap(n_previous_contacts_);
+    std::visit(
+      [&](const auto &table) {
+        assert(!table.entries.empty() && "prepare() must come before add_forces()");
 #pragma omp parallel for schedule(dynamic, 16) \
   if (candidate_particles_.size() >= min_candidates_per_parallel_loop)
-    for (std::size_t k = 0; k < candidate_particles_.size(); ++k)
-      add_particle_forces(k, particles, dt);
+        for (std::size_t k = 0; k < candidate_particles_.size(); ++k)
+          add_particle_forces(k, particles, dt, table);
+      },
+      coefficients_);
     sum_loads();
   }
 
   /// All contacts of candidate particle k in this step: the triangles within R, the genuine
-  /// contacts among them, their histories, and their loads on the particle.
+  /// contacts among them, their histories, and their loads on the particle (@p coefficients:
+  /// the law and its coefficients per particle material).
+  template <class Law>
   void
   TriangleMeshWall::add_particle_forces(const std::size_t k, ParticleStore &particles,
-                                        const double dt)
+                                        const double dt, const LawTable<Law> &coefficients)
   {
     const std::uint32_t i      = candidate_particles_[k];
     const Vec3          centre = particles.position[i];
     const double        radius = particles.radius[i];
-    assert(i < particles.size() && particles.material[i] < coefficients_.size());
+    assert(i < particles.size() && particles.material[i] < coefficients.entries.size());
     const std::size_t begin = candidate_offsets_[k];
     const std::size_t n     = keep_genuine(begin, find_touching(k, centre, radius), centre);
     carry_history(k, radius, n);
-    const HertzMindlinCoefficients &c = coefficients_[particles.material[i]];
+    const typename Law::Coefficients &c = coefficients(particles.material[i], 0);
     for (std::size_t a = begin; a < begin + n; ++a)
       {
         Contact       &contact  = contacts_[a];
@@ -476,8 +482,8 @@ namespace floe::dem
                                    contact.barycentric[1] * vertex_velocities_[index[1]] +
                                    contact.barycentric[2] * vertex_velocities_[index[2]];
         const WallContactLoad load =
-          wall_contact_load(c, particles, i, to_point / distance, radius - distance,
-                            wall_velocity, dt, contact.tangential_displacement);
+          wall_contact_load(coefficients.law, c, particles, i, to_point / distance,
+                            radius - distance, wall_velocity, dt, contact.tangential_displacement);
         contact.force  = load.force;
         contact.moment = load.moment_about_origin;
         particles.force[i] += load.force;

@@ -4,7 +4,7 @@
 // nearest point of a triangle, which lies in its face, on one of its edges or at one of its
 // vertices; the normal runs from the particle centre to that point and the overlap is R minus
 // the distance, so the mesh is two-sided and need not be closed. Each contact is the
-// Hertz–Mindlin law of section 2 with R* = R_i, m* = m_i, and the mesh's velocity at the contact
+// scene's contact law (section 2) with R* = R_i, m* = m_i, and the mesh's velocity at the contact
 // point (interpolated from its vertices) in the relative velocity.
 //
 // One physical contact is counted once where triangles share an edge or a vertex. A contact on a
@@ -27,7 +27,7 @@
 //
 // Call order: prepare() once; update_candidates() at every neighbour-list rebuild (and whenever
 // needs_update() says so); then each step: set_vertex_motion() (optional), add_forces(), move().
-#include "dem/material.h"
+#include "dem/material_table.h"
 #include "dem/particles.h"
 #include "dem/vector.h"
 
@@ -68,8 +68,8 @@ namespace floe::dem
 
     /// Coefficients of each particle material against this wall; once, before add_forces().
     void prepare(const MaterialTable &materials);
-    /// The coefficients of each particle material against this wall, from prepare().
-    const std::vector<HertzMindlinCoefficients> &coefficients() const { return coefficients_; }
+    /// The law and its coefficients of each particle material against this wall, from prepare().
+    const ContactTable &coefficients() const { return coefficients_; }
 
     /// Candidates: for every particle, the triangles within R + @p skin [m] of its centre (found
     /// through a uniform grid over the triangles). Keeps the contacts (with their tangential
@@ -141,7 +141,9 @@ namespace floe::dem
     std::size_t find_touching(std::size_t k, const Vec3 &centre, double radius);
     std::size_t keep_genuine(std::size_t begin, std::size_t n_raw, const Vec3 &centre);
     void carry_history(std::size_t k, double radius, std::size_t n);
-    void add_particle_forces(std::size_t k, ParticleStore &particles, double dt);
+    template <class Law>
+    void add_particle_forces(std::size_t k, ParticleStore &particles, double dt,
+                             const LawTable<Law> &coefficients);
     void sum_loads();
     void remap_contacts(const std::vector<std::uint32_t> &old_particles,
                         const std::vector<std::uint32_t> &old_offsets,
@@ -161,7 +163,7 @@ namespace floe::dem
     std::uint32_t                         n_edges_ = 0;
     std::vector<std::uint32_t>            feature_valence_; ///< triangles sharing each feature
     bool                                  updated_ = false;
-    std::vector<HertzMindlinCoefficients> coefficients_;
+    ContactTable                          coefficients_;
 
     // Candidates (compressed rows): particle candidate_particles_[k] (a slot, ascending) may
     // touch the triangles candidate_triangles_[candidate_offsets_[k] .. candidate_offsets_[k+1]).

@@ -1,16 +1,15 @@
 #pragma once
 // What every wall of the DEM shares (physics.md sections 2 and 5). A wall is rigid and infinitely
-// massive, so a particle–wall contact is the Hertz–Mindlin law of hertz_mindlin.h with R* = R_i
-// and m* = m_i. Like LIGGGHTS, we treat a wall as flat at the contact whatever its curvature (a
+// massive, so a particle–wall contact is the scene's contact law (contact/contact_law.h) with
+// R* = R_i and m* = m_i. Like LIGGGHTS, we treat a wall as flat at the contact whatever its curvature (a
 // cylinder of radius Rc would give 1/R* = 1/R_i + 1/Rc across its axis for a strict Hertz
-// contact; we do not mix it in). This file gives the load of one such contact, the coefficients
-// of the particle materials against one wall, and the candidate list of the walls that touch a
-// particle at most once (a plane, a cylinder). It is not a wall itself: the triangle-mesh wall
+// contact; we do not mix it in). This file gives the load of one such contact and the candidate
+// list of the walls that touch a particle at most once (a plane, a cylinder). It is not a wall itself: the triangle-mesh wall
 // keeps its own, per-feature contact lists.
 #include "dem/checkpoint.h"
-#include "dem/contact/hertz_mindlin.h"
+#include "dem/contact/contact_law.h"
 #include "dem/input_error.h"
-#include "dem/material.h"
+#include "dem/material_table.h"
 #include "dem/particles.h"
 #include "dem/vector.h"
 
@@ -32,8 +31,8 @@ namespace floe::dem
     Vec3 moment_about_origin; ///< on the particle, about the origin [N m]; the wall gets minus it
   };
 
-  /// Hertz–Mindlin load of a contact between particle @p i and a wall (physics.md section 2,
-  /// R* = R_i, m* = m_i). The contact point is the wall's nearest point, at R_i - overlap from the
+  /// The load of @p law with coefficients @p c in a contact between particle @p i and a wall
+  /// (physics.md section 2, R* = R_i, m* = m_i). The contact point is the wall's nearest point, at R_i - overlap from the
   /// centre along @p normal; the relative velocity there includes the particle's spin. The wall
   /// does not rotate, so the rolling resistance opposes the particle's own angular velocity.
   /// @param normal         unit vector from the particle centre towards the wall's nearest point
@@ -41,39 +40,27 @@ namespace floe::dem
   /// @param wall_velocity  velocity of the wall at the contact point [m/s]
   /// @param dt             time step [s]
   /// @param tangential_displacement  delta_t of this contact [m], updated
+  template <class Law>
   inline WallContactLoad
-  wall_contact_load(const HertzMindlinCoefficients &c,
-                    const ParticleStore            &particles,
-                    const std::size_t               i,
-                    const Vec3                     &normal,
-                    const double                    overlap,
-                    const Vec3                     &wall_velocity,
-                    const double                    dt,
-                    Vec3                           &tangential_displacement)
+  wall_contact_load(const Law                          &law,
+                    const typename Law::Coefficients   &c,
+                    const ParticleStore                &particles,
+                    const std::size_t                   i,
+                    const Vec3                         &normal,
+                    const double                        overlap,
+                    const Vec3                         &wall_velocity,
+                    const double                        dt,
+                    Vec3                               &tangential_displacement)
   {
     const double radius = particles.radius[i];
     const Vec3   lever  = (radius - overlap) * normal; // centre -> contact point
     const Vec3   spin   = particles.angular_velocity[i];
     const Vec3   relative_velocity = particles.velocity[i] + spin.cross(lever) - wall_velocity;
-    const ContactForce contact = hertz_mindlin_force(c, overlap, radius, particles.mass[i], normal,
-                                                     relative_velocity, dt,
-                                                     tangential_displacement);
+    const ContactForce contact = law(c, overlap, radius, particles.mass[i], normal,
+                                     relative_velocity, dt, tangential_displacement);
     const Vec3 torque = lever.cross(contact.force) +
                         rolling_resistance_torque(c, radius, contact.normal_force_magnitude, spin);
     return {contact.force, torque, particles.position[i].cross(contact.force) + torque};
-  }
-
-  /// Coefficients of every particle material of @p materials against one wall, indexed by the
-  /// particle's material number.
-  inline std::vector<HertzMindlinCoefficients>
-  wall_coefficients(const MaterialTable         &materials,
-                    const Material              &wall,
-                    const InteractionProperties &interaction)
-  {
-    std::vector<HertzMindlinCoefficients> coefficients;
-    for (unsigned int m = 0; m < materials.n_materials(); ++m)
-      coefficients.push_back(materials.with_wall(m, wall, interaction));
-    return coefficients;
   }
 
   /// Throws InputError unless every component of @p value is finite.
@@ -134,16 +121,16 @@ namespace floe::dem
 
     /// Adds the contact load of every touching candidate to particles.force and .torque, and
     /// sums the load on the wall (serially, so that the totals do not depend on the threads).
-    /// @param coefficients   per particle material, from wall_coefficients()
+    /// @param coefficients   the law and its coefficients per particle material (entry (m, 0))
     /// @param wall_velocity  the wall's translation velocity [m/s]
     /// @param dt             time step [s]
-    template <typename WallGeometry>
+    template <class Law, typename WallGeometry>
     void
-    add_forces(ParticleStore                               &particles,
-               const std::vector<HertzMindlinCoefficients> &coefficients,
-               const Vec3                                  &wall_velocity,
-               const double                                 dt,
-               const WallGeometry                          &geometry)
+    add_forces(ParticleStore        &particles,
+               const LawTable<Law>  &coefficients,
+               const Vec3           &wall_velocity,
+               const double          dt,
+               const WallGeometry   &geometry)
     {
 #pragma omp parallel for schedule(static) \
   if (slots_.size() >= min_candidates_per_parallel_loop)
@@ -194,16 +181,17 @@ namespace floe::dem
       return carried;
     }
 
+    template <class Law>
     void
-    add_force(const std::size_t                            k,
-              ParticleStore                               &particles,
-              const std::vector<HertzMindlinCoefficients> &coefficients,
-              const Vec3                                  &wall_velocity,
-              const double                                 dt,
-              const WallContactGeometry                   &geometry)
+    add_force(const std::size_t          k,
+              ParticleStore             &particles,
+              const LawTable<Law>       &coefficients,
+              const Vec3                &wall_velocity,
+              const double               dt,
+              const WallContactGeometry &geometry)
     {
       const std::uint32_t i = slots_[k];
-      assert(i < particles.size() && particles.material[i] < coefficients.size());
+      assert(i < particles.size() && particles.material[i] < coefficients.entries.size());
       const double overlap = particles.radius[i] - geometry.distance;
       if (overlap <= 0.0)
         {
@@ -213,8 +201,9 @@ namespace floe::dem
           return;
         }
       const WallContactLoad load =
-        wall_contact_load(coefficients[particles.material[i]], particles, i, geometry.normal,
-                          overlap, wall_velocity, dt, tangential_displacement_[k]);
+        wall_contact_load(coefficients.law, coefficients(particles.material[i], 0), particles, i,
+                          geometry.normal, overlap, wall_velocity, dt,
+                          tangential_displacement_[k]);
       particles.force[i] += load.force;
       particles.torque[i] += load.torque;
       force_[k]  = load.force;

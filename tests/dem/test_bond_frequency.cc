@@ -6,6 +6,8 @@
 #include "dem/lattice.h"
 #include "dem/time_step.h"
 
+#include "test_helpers.h"
+
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
@@ -13,6 +15,7 @@
 #include <random>
 
 using namespace floe::dem;
+using floe::dem::test_helpers::hertz_pairs;
 
 namespace
 {
@@ -71,7 +74,7 @@ namespace
           p.torque[i].setZero();
         }
       std::vector<BrokenBond> broken;
-      model.apply(b, 0, b.size(), p, ice_table, dt, 0.0, broken);
+      model.apply(b, 0, b.size(), p, hertz_pairs(ice_table), dt, 0.0, broken);
       Eigen::VectorXd load(6 * p.size());
       for (std::size_t i = 0; i < p.size(); ++i)
         {
@@ -132,7 +135,7 @@ namespace
           p.torque[i].setZero();
         }
       std::vector<BrokenBond> broken;
-      model.apply(bonds, 0, bonds.size(), p, ice_table, dt, 0.0, broken);
+      model.apply(bonds, 0, bonds.size(), p, hertz_pairs(ice_table), dt, 0.0, broken);
       for (std::size_t i = 0; i < p.size(); ++i)
         {
           p.velocity[i] += (0.5 * dt * p.inverse_mass[i]) * p.force[i];

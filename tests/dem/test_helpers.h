@@ -1,6 +1,8 @@
 #pragma once
 // Small pieces several DEM tests share: zeroing the forces between steps of a hand-driven wall
-// test, and the triangles of a square grid of vertices (the flat meshes of the wall tests).
+// test, the triangles of a square grid of vertices (the flat meshes of the wall tests), and the
+// Hertz–Mindlin table of a MaterialTable (for the tests that drive a kernel by hand).
+#include "dem/material_table.h"
 #include "dem/particles.h"
 #include "dem/wall/triangle_mesh_wall.h"
 
@@ -15,6 +17,13 @@ namespace floe::dem::test_helpers
   {
     for (std::size_t i = 0; i < particles.size(); ++i)
       particles.force[i] = particles.torque[i] = Vec3::Zero();
+  }
+
+  /// The pair table of @p materials, built with the default law, Hertz–Mindlin.
+  inline const LawTable<HertzMindlin> &
+  hertz_pairs(const MaterialTable &materials)
+  {
+    return std::get<LawTable<HertzMindlin>>(materials.pairs());
   }
 
   /// The 2 n^2 triangles of an (n+1) x (n+1) grid of vertices numbered j (n+1) + i, every square

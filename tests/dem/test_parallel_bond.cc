@@ -4,12 +4,15 @@
 #include "dem/lattice.h"
 #include "dem/system.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 using namespace floe::dem;
+using floe::dem::test_helpers::hertz_pairs;
 
 namespace
 {
@@ -56,7 +59,7 @@ namespace
           particles.torque[i].setZero();
         }
       std::vector<BrokenBond> broken;
-      model.apply(bonds, 0, 1, particles, materials, dt, 0.0, broken);
+      model.apply(bonds, 0, 1, particles, hertz_pairs(materials), dt, 0.0, broken);
       return !broken.empty();
     }
   };
@@ -183,7 +186,7 @@ TEST(ParallelBond, ABrokenBondsPairFeelsTheContactLawOfAnyPair)
 
   const double            dt = 1.0e-6;
   std::vector<BrokenBond> broken;
-  model.apply(bonds, 0, bonds.size(), particles, materials, dt, 0.0, broken);
+  model.apply(bonds, 0, bonds.size(), particles, hertz_pairs(materials), dt, 0.0, broken);
   EXPECT_TRUE(broken.empty());
 
   std::size_t n_touching = 0;
@@ -195,9 +198,9 @@ TEST(ParallelBond, ABrokenBondsPairFeelsTheContactLawOfAnyPair)
       if (distance < expected.radius[i] + expected.radius[j])
         {
           ++n_touching;
-          add_particle_contact(expected, i, j, separation, distance,
-                               materials.pair(expected.material[i], expected.material[j]), dt,
-                               expected_history[b]);
+          add_particle_contact(expected, i, j, separation, distance, HertzMindlin(),
+                               hertz_pairs(materials)(expected.material[i], expected.material[j]),
+                               dt, expected_history[b]);
         }
       else
         expected_history[b].setZero();
@@ -256,9 +259,10 @@ TEST(ParallelBond, OneCallOverManyBlocksEqualsOneCallPerBond)
 
   const double            dt = 1.0e-6;
   std::vector<BrokenBond> broken;
-  model.apply(bonds, 0, bonds.size(), particles, materials, dt, 0.0, broken);
+  model.apply(bonds, 0, bonds.size(), particles, hertz_pairs(materials), dt, 0.0, broken);
   for (std::size_t b = 0; b < bonds.size(); ++b)
-    model.apply(bonds_by_bond, b, b + 1, particles_by_bond, materials, dt, 0.0, broken);
+    model.apply(bonds_by_bond, b, b + 1, particles_by_bond, hertz_pairs(materials), dt, 0.0,
+                broken);
 
   double force_scale = 0.0, torque_scale = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i)
