@@ -8,6 +8,7 @@
 // per step into code compiled for that law: no virtual call and no branch on the law per contact.
 // A new law is one header, one alternative of ContactLaw and one test file.
 #include "dem/contact/hertz_mindlin.h"
+#include "dem/contact/hooke.h"
 
 #include <cstddef>
 #include <string>
@@ -17,9 +18,9 @@
 namespace floe::dem
 {
   /// The contact laws a scene may choose; the first is the default.
-  using ContactLaw = std::variant<HertzMindlin>;
+  using ContactLaw = std::variant<HertzMindlin, Hooke>;
 
-  /// The law of keyword @p keyword ("hertz"), with its parameters at their defaults.
+  /// The law of keyword @p keyword ("hertz" | "hooke"), with its parameters at their defaults.
   /// Throws InputError naming the parameter 'contact law', the value and the valid values.
   ContactLaw parse_contact_law(const std::string &keyword);
 
