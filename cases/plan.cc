@@ -38,9 +38,10 @@ namespace floe::cases
     std::printf("particles %zu, bonds %zu, structure triangles %zu\n", system.particles().size(),
                 system.bonds().size(),
                 simulation.wall().triangles().size());
-    std::printf("time step %.4g s (limits: Rayleigh %.4g s, Hertz %.4g s, bond 2/omega %.4g s; bound %.4g s from the "
+    std::printf("time step %.4g s (limits: Rayleigh %.4g s, %s %.4g s, bond 2/omega %.4g s; bound %.4g s from the "
                 "%s limit)\n",
-                system.time_step(), l.rayleigh, l.hertz, l.bond, l.bound, l.binding.c_str());
+                system.time_step(), l.rayleigh, l.contact_time_name.c_str(), l.contact, l.bond, l.bound,
+                l.binding.c_str());
     print_structure(simulation);
     std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB; about %.0f s at %.3g "
                 "particle-steps/s per core\n",

@@ -14,7 +14,8 @@ namespace floe::cases
     {
       const structure::ConeGeometry &cone = scene.structure.model.cone;
       auto system = std::make_unique<dem::System>(make_ice_sheet(scene.ice, scene.water, cone),
-                                                  dem::MaterialTable({scene.ice.material}, scene.ice.interaction),
+                                                  dem::MaterialTable({scene.ice.material}, scene.ice.interaction,
+                                                                     scene.ice.contact_law),
                                                   ice_system_parameters(scene.run, scene.ice, cone));
       system->add_bonds(scene.ice.bonds);
       if (scene.water.enabled)

@@ -66,7 +66,7 @@ namespace floe::dem
           {
             const Material &m = materials.material(p.material[i]);
             limits.rayleigh   = std::min(limits.rayleigh, rayleigh_time(p.radius[i], m));
-            limits.hertz      = std::min(limits.hertz, shortest_contact_time(p, i, contact, walls,
+            limits.contact      = std::min(limits.contact, shortest_contact_time(p, i, contact, walls,
                                                                         max_impact_speed));
           }
         const std::string law = contact.law.name, symbol = contact.law.contact_time_symbol;
@@ -79,7 +79,7 @@ namespace floe::dem
 
     const std::pair<double, std::string> candidates[] = {
       {rayleigh_fraction * limits.rayleigh, "Rayleigh (0.2 dt_R)"},
-      {contact_time_fraction * limits.hertz, contact_name},
+      {contact_time_fraction * limits.contact, contact_name},
       {bond_fraction * limits.bond, "bond stiffness (0.5 * 2/omega_max)"}};
     for (const auto &[value, name] : candidates)
       if (value < limits.bound)
@@ -99,7 +99,7 @@ namespace floe::dem
     std::ostringstream message;
     message << "parameter 'time_step' = " << dt << " s exceeds the stable bound " << bound
             << " s set by the " << binding << " limit (Rayleigh dt_R = " << rayleigh
-            << " s, " << contact_time_name << " = " << hertz << " s, bond 2/omega_max = " << bond
+            << " s, " << contact_time_name << " = " << contact << " s, bond 2/omega_max = " << bond
             << " s); use a time step in (0, " << bound << "] s";
     throw InputError(message.str());
   }

@@ -32,8 +32,8 @@ namespace floe::dem
     /// The contact time of the scene's law, smallest over the particle–particle pairs of a kind
     /// (m* = m/2, R* = R/2) and the particle–wall pairs (m* = m, R* = R) [s]: for Hertz
     /// t_H = 2.87 (m*^2 / (R* Y*^2 v_max))^0.2, for Hooke t_c = pi / sqrt(k_n/m* - gamma^2)
-    double hertz    = HUGE_VAL;
-    std::string contact_time_name = "Hertz t_H"; ///< the law and the symbol of `hertz`
+    double contact  = HUGE_VAL;
+    std::string contact_time_name = "Hertz t_H"; ///< the law and the symbol of `contact`
     /// 2 / omega_max of the bonded lattice, omega_max 1.05 x the Lanczos estimate and at most the
     /// bond-by-bond bound (dem/bond/bond_frequency.h) [s]; infinite without intact bonds
     double bond     = HUGE_VAL;

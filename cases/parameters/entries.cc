@@ -1,5 +1,7 @@
 #include "cases/parameters/entries.h"
 
+#include "dem/input_error.h"
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -52,5 +54,29 @@ namespace floe::cases
     interaction.restitution      = prm.get_double("restitution");
     interaction.friction         = prm.get_double("friction");
     interaction.rolling_friction = prm.get_double("rolling friction");
+  }
+
+  void
+  declare_contact_law(dealii::ParameterHandler &prm, const dem::ContactLaw &defaults)
+  {
+    const std::string keyword = std::visit([](const auto &law) { return std::string(law.keyword); }, defaults);
+    prm.declare_entry("contact law", keyword, dealii::Patterns::Selection("hertz|hooke"),
+                      "hertz: Hertz-Mindlin (the study's, LIGGGHTS's hertz); hooke: linear spring-dashpot "
+                      "(LIGGGHTS's hooke), every contact of the scene");
+    prm.declare_entry("characteristic velocity", default_text(dem::Hooke().characteristic_velocity), Double(0),
+                      "contact law = hooke: V [m/s], the impact speed at which the Hooke contact's peak overlap "
+                      "is Hertz's (LIGGGHTS's characteristicVelocity)");
+  }
+
+  dem::ContactLaw
+  parse_contact_law(dealii::ParameterHandler &prm)
+  {
+    dem::ContactLaw law = dem::parse_contact_law(prm.get("contact law"));
+    if (auto *hooke = std::get_if<dem::Hooke>(&law))
+      {
+        hooke->characteristic_velocity = prm.get_double("characteristic velocity");
+        dem::require_positive("Ice/characteristic velocity", hooke->characteristic_velocity, "m/s");
+      }
+    return law;
   }
 } // namespace floe::cases

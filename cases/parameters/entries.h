@@ -3,6 +3,7 @@
 // parse()): a default written so that it reads back to the same double, and the entries of a
 // material and of an interaction, which the ice and the structure both declare. Only cases/
 // speaks to deal.II's ParameterHandler; the solvers receive plain structs.
+#include "dem/contact/contact_law.h"
 #include "dem/material.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -21,4 +22,7 @@ namespace floe::cases
   /// "restitution", "friction", "rolling friction", with @p defaults' values.
   void declare_interaction(dealii::ParameterHandler &prm, const dem::InteractionProperties &defaults);
   void parse_interaction(dealii::ParameterHandler &prm, dem::InteractionProperties &interaction);
+  /// "contact law" (hertz | hooke) and Hooke's "characteristic velocity", with @p defaults'.
+  void            declare_contact_law(dealii::ParameterHandler &prm, const dem::ContactLaw &defaults);
+  dem::ContactLaw parse_contact_law(dealii::ParameterHandler &prm);
 } // namespace floe::cases

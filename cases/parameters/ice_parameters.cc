@@ -20,6 +20,7 @@ namespace floe::cases
                       "HCP layers: 2 of 12.3 mm make 22.3 mm, near the study's 23 mm (cases.md 5)");
     declare_material(prm, d.material);
     declare_interaction(prm, d.interaction);
+    declare_contact_law(prm, d.contact_law);
     prm.declare_entry("drift speed", default_text(d.drift_speed), Double(0), "[m/s], along +x");
     prm.declare_entry("initial gap", default_text(d.initial_gap), Double(0),
                       "sheet front to the structure's waterline [m]");
@@ -45,6 +46,7 @@ namespace floe::cases
     n_layers          = prm.get_integer("layers");
     parse_material(prm, material);
     parse_interaction(prm, interaction);
+    contact_law  = parse_contact_law(prm);
     drift_speed  = prm.get_double("drift speed");
     initial_gap  = prm.get_double("initial gap");
     pusher_depth = prm.get_double("pusher depth");

@@ -2,6 +2,7 @@
 // The level ice (section "Ice"): an HCP sheet of bonded spheres, its material, its contact with
 // itself, its bonds, and its drift along +x towards the structure.
 #include "dem/bond/parallel_bond.h"
+#include "dem/contact/contact_law.h"
 #include "dem/material.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -16,6 +17,7 @@ namespace floe::cases
     unsigned int n_layers          = 2;      ///< HCP layers [-]
     dem::Material               material;    ///< the study's model ice: E = 0.1 GPa, nu = 0.3, 900 kg/m^3
     dem::InteractionProperties  interaction; ///< ice on ice: e, mu, mu_r
+    dem::ContactLaw             contact_law; ///< of every contact, ice on ice and on the structure
     double       drift_speed  = 0.1;   ///< [m/s], along +x
     double       initial_gap  = 0.005; ///< sheet front to the structure at the waterline [m]
     double       pusher_depth = 0.025; ///< the back strip driven at the drift speed [m]

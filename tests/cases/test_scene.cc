@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 using namespace floe;
@@ -76,6 +77,28 @@ TEST(SceneParameters, DefaultsAreTheSolversOwn)
   EXPECT_EQ(scene.run.force_interval, run.force_interval);
   EXPECT_EQ(scene.run.checkpoint_interval, run.checkpoint_interval);
   EXPECT_EQ(scene.coupling.steps_per_exchange, coupling::CouplingParameters().steps_per_exchange);
+}
+
+TEST(SceneParameters, TheContactLawIsTheScenesChoice)
+{
+  // Hertz by default (the study's); hooke with its characteristic velocity, range-checked by name.
+  EXPECT_TRUE(std::holds_alternative<dem::HertzMindlin>(read().ice.contact_law));
+  const cases::Scene hooke = read({"Ice/contact law=hooke", "Ice/characteristic velocity=0.2"});
+  ASSERT_TRUE(std::holds_alternative<dem::Hooke>(hooke.ice.contact_law));
+  EXPECT_EQ(std::get<dem::Hooke>(hooke.ice.contact_law).characteristic_velocity, 0.2);
+  const std::string zero = refusal<dem::InputError>("Ice/characteristic velocity=0");
+  EXPECT_EQ(zero, ""); // unused by Hertz
+  dealii::ParameterHandler prm;
+  try
+    {
+      cases::Scene::read("", {"Ice/contact law=hooke", "Ice/characteristic velocity=0"}, prm);
+      FAIL() << "a zero characteristic velocity was taken";
+    }
+  catch (const dem::InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Ice/characteristic velocity"), std::string::npos) << e.what();
+    }
+  EXPECT_NE(refusal<dem::InputError>("Ice/contact law=linear").find("contact law"), std::string::npos);
 }
 
 TEST(SceneParameters, ADefaultReadsBackToTheSameDouble)

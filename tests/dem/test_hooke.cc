@@ -243,11 +243,11 @@ TEST(Hooke, TimeStepBoundFollowsTheHookeContactTime)
   // Oracle: the shortest oscillator contact time over the pair of a kind and the wall; the
   // same formula in double precision, hence 1e-12.
   EXPECT_LT(wall, pair);
-  EXPECT_NEAR(limits.hertz, wall, 1e-12 * wall);
+  EXPECT_NEAR(limits.contact, wall, 1e-12 * wall);
   EXPECT_EQ(limits.contact_time_name, "Hooke t_c");
   // Oracle: dem/time_step.h, the bound is 0.1 of the contact time where it binds.
   EXPECT_EQ(limits.binding, "Hooke contact time (0.1 t_c)");
-  EXPECT_DOUBLE_EQ(limits.bound, contact_time_fraction * limits.hertz);
+  EXPECT_DOUBLE_EQ(limits.bound, contact_time_fraction * limits.contact);
 }
 
 TEST(Hooke, SystemRestsASphereAtTheStaticSpringOverlap)

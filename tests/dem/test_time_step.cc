@@ -52,16 +52,16 @@ TEST(TimeStep, SteelWallShortensTheHertzLimitByTheClosedFormRatio)
   const Material steel = PlaneWallParameters().material;
   const double   moduli = effective_modulus(ice, ice) / effective_modulus(ice, steel);
   const double   ratio  = std::pow(2.0 * moduli * moduli, 0.2);
-  EXPECT_NEAR(with.hertz / without.hertz, ratio, 1e-12);
-  EXPECT_LT(with.hertz, without.hertz);
+  EXPECT_NEAR(with.contact / without.contact, ratio, 1e-12);
+  EXPECT_LT(with.contact, without.contact);
 
   // A wall of ice is softer than the pair (Y*_pw = 2 Y*_pp, ratio 2^0.2 > 1): the pair binds.
   PlaneWallParameters ice_floor;
   ice_floor.material = ice;
   PlaneWall soft_floor(ice_floor);
   soft_floor.prepare(materials);
-  EXPECT_EQ(compute_time_step_limits(particles, materials, nullptr, {soft_floor}, 1.0).hertz,
-            without.hertz);
+  EXPECT_EQ(compute_time_step_limits(particles, materials, nullptr, {soft_floor}, 1.0).contact,
+            without.contact);
 }
 
 TEST(TimeStep, DefaultSceneIceGetsItsStepFromTheSharpBondEstimate)
