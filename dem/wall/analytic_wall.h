@@ -51,28 +51,17 @@ namespace floe::dem
     /// non-finite velocity, a bad material or interaction).
     explicit AnalyticWall(const Parameters &parameters);
 
-    /// Coefficients of each particle material against this wall; once, before add_forces().
-    void prepare(const MaterialTable &materials);
-    /// The law and its coefficients of each particle material against this wall, from prepare().
-    const ContactTable &coefficients() const { return coefficients_; }
-
-    /// Candidates: the particles whose surface is within @p skin [m] of the wall. Keeps the
-    /// tangential history of those that remain, mapped through @p old_to_new (old slot -> new
-    /// slot or invalid_slot; empty when the slots did not change).
-    void update_candidates(const ParticleStore              &particles,
-                           double                            skin,
-                           const std::vector<std::uint32_t> &old_to_new);
-
-    /// True when the wall moved more than @p skin / 2 [m] since update_candidates(), or when
-    /// that was never called.
+    // The protocol of every wall (wall.h), for a shape that a particle touches at most once.
+    void                prepare(const MaterialTable &materials); ///< the law's pair coefficients
+    const ContactTable &coefficients() const { return coefficients_; } ///< per particle material
+    /// The candidates: the particles whose surface lies within @p skin [m] of the shape, each
+    /// keeping its tangential history through @p old_to_new (empty: the slots did not change).
+    void update_candidates(const ParticleStore &particles, double skin, const std::vector<std::uint32_t> &old_to_new);
+    /// Moved more than @p skin / 2 [m] since update_candidates(), or never updated.
     bool needs_update(double skin) const;
-
-    /// Adds the contact load of every touching candidate to particles.force and .torque;
-    /// records the total force and moment (about the origin) on the wall. @p dt [s].
+    /// Each touching candidate's load on the particle; the total on the wall (about 0). @p dt [s].
     void add_forces(ParticleStore &particles, double dt);
-
-    /// Translates the wall by velocity * @p dt [s].
-    void move(double dt);
+    void move(double dt); ///< translates the shape by velocity * @p dt [s]
 
     Vec3 total_force() const { return candidates_.total_force_on_wall(); }   ///< on the wall [N]
     Vec3 total_moment() const { return candidates_.total_moment_on_wall(); } ///< about 0 [N m]
