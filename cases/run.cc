@@ -128,7 +128,7 @@ namespace floe::cases
     auto checkpoints = std::make_unique<Checkpoints>(simulation_, folder, run.checkpoint_interval, archived, clock_);
     checkpoints_     = checkpoints.get();
     monitors_.push_back(std::move(checkpoints));
-    monitors_.push_back(std::make_unique<Progress>(simulation_, run.end_time, run.progress_seconds));
+    monitors_.push_back(std::make_unique<Progress>(simulation_, run.end_time, run.progress_interval));
   }
 
   bool

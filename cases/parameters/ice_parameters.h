@@ -15,7 +15,7 @@ namespace floe::cases
     double       length            = 0.6;    ///< along the drift (x) [m]
     double       particle_diameter = 0.0123; ///< d [m]
     unsigned int n_layers          = 2;      ///< HCP layers [-]
-    dem::Material               material;    ///< the study's model ice: E = 0.1 GPa, nu = 0.3, 900 kg/m^3
+    dem::Material               material;    ///< dem::Material's defaults: the study's model ice
     dem::InteractionProperties  interaction; ///< ice on ice: e, mu, mu_r
     dem::ContactLaw             contact_law; ///< of every contact, ice on ice and on the structure
     double       drift_speed  = 0.1;   ///< [m/s], along +x

@@ -18,7 +18,7 @@ namespace floe::cases
     prm.declare_entry("frame interval", default_text(d.frame_interval), Double(0), "between VTK frames [s]");
     prm.declare_entry("force interval", default_text(d.force_interval), Double(0),
                       "between rows of forces.csv and response.csv [s]");
-    prm.declare_entry("progress interval", default_text(d.progress_seconds), Double(0),
+    prm.declare_entry("progress interval", default_text(d.progress_interval), Double(0),
                       "wall time between progress lines [s]");
     prm.declare_entry("checkpoint interval", default_text(d.checkpoint_interval), Double(0),
                       "simulated time between checkpoints [s]; 0: only when interrupted (SIGINT, SIGTERM)");
@@ -34,7 +34,7 @@ namespace floe::cases
     time_step           = prm.get_double("time step");
     frame_interval      = prm.get_double("frame interval");
     force_interval      = prm.get_double("force interval");
-    progress_seconds    = prm.get_double("progress interval");
+    progress_interval   = prm.get_double("progress interval");
     checkpoint_interval = prm.get_double("checkpoint interval");
     threads             = prm.get_integer("threads");
     prm.leave_subsection();

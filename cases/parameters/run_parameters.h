@@ -11,7 +11,7 @@ namespace floe::cases
     double       time_step           = 0.0;  ///< [s]; 0 picks the recommended step
     double       frame_interval      = 0.02; ///< between VTK frames [s]
     double       force_interval      = 2e-4; ///< between rows of forces.csv and response.csv [s]
-    double       progress_seconds    = 10.0; ///< wall time between progress lines [s]
+    double       progress_interval   = 10.0; ///< wall time between progress lines [s]
     double       checkpoint_interval = 0.1;  ///< simulated time between checkpoints [s]; 0: on interrupt only
     unsigned int threads             = 0;    ///< 0: all cores
 
