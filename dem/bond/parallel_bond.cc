@@ -209,7 +209,8 @@ namespace floe::dem
     /// by reference in memory lane by lane, and GCC 12 then does not vectorise the loop. The
     /// lanes of pairs apart and of broken bonds are computed and then discarded by selects (never
     /// multiplied by 0), so that a 0/0 there stays out of the results; this needs IEEE
-    /// arithmetic (no -ffast-math). A law whose force takes a power (Hooke) is not vectorised.
+    /// arithmetic (no -ffast-math), and a law whose force calls a libm function (std::pow) would keep the
+    /// loop scalar: Hooke's fifth root is Newton's iteration for that reason.
     template <bool with_rolling, class Law>
     void
     bond_law(BondLanes<Law> &lanes, const Law &law, BondStore &bonds, const std::size_t begin,

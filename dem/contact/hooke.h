@@ -23,6 +23,8 @@
 #include "dem/vector.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace floe::dem
 {
@@ -35,6 +37,28 @@ namespace floe::dem
     double rolling_friction         = 0.0; ///< mu_r [-]
     double damping_factor           = 0.0; ///< 4 beta^2 = 4 / (1 + (pi / ln e)^2) [-]
   };
+
+  /// x^(1/5) for a normal x > 0, to within a few units in the last place: Newton's iteration
+  /// y <- (4 y + x / y^4) / 5 from a first guess that divides the exponent of x by five (its bits
+  /// read as an integer are nearly a scaled log2 x). Five steps from the guess's few per cent
+  /// (each squares the error, times 2) reach the double's precision. Unlike std::pow it is
+  /// arithmetic that a lane loop vectorises, so the bond kernel stays vectorised under Hooke.
+  [[gnu::always_inline]] inline double
+  fifth_root(const double x)
+  {
+    constexpr double one_bits = 4607182418800017408.0; // the bits of 1.0 as an integer
+    std::uint64_t    bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    std::uint64_t guess = static_cast<std::uint64_t>(0.2 * static_cast<double>(bits) + 0.8 * one_bits);
+    double        y;
+    std::memcpy(&y, &guess, sizeof y);
+    for (int k = 0; k < 5; ++k)
+      {
+        const double y2 = y * y;
+        y               = 0.8 * y + 0.2 * x / (y2 * y2);
+      }
+    return y;
+  }
 
   /// The Hooke law as a ContactLaw alternative: its keyword and parameter, the mixing of its
   /// per-pair coefficients, the force, and what the time step and the energy account need.
@@ -67,9 +91,7 @@ namespace floe::dem
       const double sqrt_radius = std::sqrt(effective_radius);
       const double v           = characteristic_velocity;
       return 16.0 / 15.0 * sqrt_radius * c.effective_youngs_modulus *
-             std::pow(15.0 * effective_mass * v * v /
-                        (16.0 * sqrt_radius * c.effective_youngs_modulus),
-                      0.2);
+             fifth_root(15.0 * effective_mass * v * v / (16.0 * sqrt_radius * c.effective_youngs_modulus));
     }
 
     /// gamma_n = sqrt(4 m* k_n / (1 + (pi / ln e)^2)) [kg/s], for mass m* [kg] and stiffness
@@ -91,9 +113,10 @@ namespace floe::dem
              (2.0 * effective_mass);
     }
 
-    /// The force on body i of a contact (the parameters as for HertzMindlin::operator()).
+    /// The force on body i of a contact (the parameters as for HertzMindlin::operator()); always
+    /// inlined, as Hertz's, so that the pair loop and the bond kernel's lane loop keep it in line.
     template <class V>
-    ContactForceOf<V>
+    [[gnu::always_inline]] ContactForceOf<V>
     operator()(const Coefficients &c,
                const double        overlap,
                const double        effective_radius,

@@ -19,8 +19,9 @@ namespace floe::dem
   /// @param velocity_difference  v_j - v_i [m/s]
   /// @param with_rolling         whether to add the rolling resistance of @p c
   /// @param history              the pair's tangential displacement [m], updated
+  /// Always inlined: in the bond kernel's lane loop a call would keep the loop from vectorising.
   template <class Law, class V>
-  inline void
+  [[gnu::always_inline]] inline void
   pair_contact_load(const Law                        &law,
                     const typename Law::Coefficients &c,
                     const double                      radius_i,

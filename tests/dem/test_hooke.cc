@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -141,6 +142,23 @@ namespace
     return PlaneWall(floor);
   }
 } // namespace
+
+TEST(Hooke, FifthRootIsExactToTheLastPlaces)
+{
+  // The stiffness's x^(1/5) by Newton's iteration, against the root in long double (64-bit
+  // mantissa, so its own error is below 1e-17 here): within 2 units in the last place over the
+  // range of doubles a contact meets and far beyond. std::pow(x, 0.2) is further off at the ends
+  // of the range: 0.2 is not 1/5 in binary, and the exponent's error 1.1e-17 times ln x reaches
+  // 7.7e-15 at x = 1e-300.
+  double worst = 0.0;
+  for (double x = 1e-300; x < 1e300; x *= 1.37)
+    {
+      const long double root = std::pow(static_cast<long double>(x), 1.0L / 5.0L);
+      worst = std::max(worst, static_cast<double>(std::abs(fifth_root(x) / root - 1.0L)));
+    }
+  EXPECT_LT(worst, 2.0 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(fifth_root(32.0), 2.0);
+}
 
 TEST(Hooke, PairImpactLastsTheOscillatorContactTimeAndReboundsWithTheInputRestitution)
 {
