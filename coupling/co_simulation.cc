@@ -1,7 +1,5 @@
 #include "coupling/co_simulation.h"
 
-#include "dem/input_error.h"
-
 #include <deal.II/base/timer.h>
 
 #include <algorithm>
@@ -50,9 +48,12 @@ namespace floe::coupling
   CoSimulation::step()
   {
     if (structure_)
-      return step_flexible();
-    TimerOutput::Scope scope(timer_, "dem");
-    system_.step();
+      step_flexible();
+    else
+      {
+        TimerOutput::Scope scope(timer_, "dem");
+        system_.step();
+      }
   }
 
   // One DEM step with the surface at the window's interpolated motion; the vertex loads go to

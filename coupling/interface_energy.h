@@ -1,6 +1,6 @@
 #pragma once
 // The energy account of the interface between the ice and the structure, and the stability
-// checks of a coupled run built on it (physics.md section 8). The ice's work on the structure is
+// checks of a coupled run built on it (architecture.md, coupling: energy accounting). The ice's work on the structure is
 // measured on both sides: on the DEM side as the sum over DEM steps of vertex load . vertex
 // velocity dt, on the structure side by its integrator. Serial staggering lags the load by one
 // window, so the two differ by that lag, not by their own size; and the structure can never hold

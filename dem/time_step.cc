@@ -66,8 +66,8 @@ namespace floe::dem
           {
             const Material &m = materials.material(p.material[i]);
             limits.rayleigh   = std::min(limits.rayleigh, rayleigh_time(p.radius[i], m));
-            limits.contact      = std::min(limits.contact, shortest_contact_time(p, i, contact, walls,
-                                                                        max_impact_speed));
+            limits.contact    = std::min(limits.contact, shortest_contact_time(p, i, contact, walls,
+                                                                               max_impact_speed));
           }
         const std::string law = contact.law.name, symbol = contact.law.contact_time_symbol;
         limits.contact_time_name = law + " " + symbol;

@@ -209,8 +209,8 @@ namespace floe::dem
     /// by reference in memory lane by lane, and GCC 12 then does not vectorise the loop. The
     /// lanes of pairs apart and of broken bonds are computed and then discarded by selects (never
     /// multiplied by 0), so that a 0/0 there stays out of the results; this needs IEEE
-    /// arithmetic (no -ffast-math), and a law whose force calls a libm function (std::pow) would keep the
-    /// loop scalar: Hooke's fifth root is Newton's iteration for that reason.
+    /// arithmetic (no -ffast-math). A law whose force calls a libm function (std::pow) would keep
+    /// the loop scalar: Hooke's fifth root is Newton's iteration for that reason.
     template <bool with_rolling, class Law>
     void
     bond_law(BondLanes<Law> &lanes, const Law &law, BondStore &bonds, const std::size_t begin,
@@ -242,7 +242,8 @@ namespace floe::dem
           const typename Law::Coefficients c = lanes.lane_coefficients(k);
           LaneVec3 history = interleaved(contact_history, k);
           LaneVec3 contact_force_on_i, torque_on_i, torque_on_j;
-          pair_contact_load(law, c, radius_i, radius_j, lanes.inverse_mass_i[k], lanes.inverse_mass_j[k],
+          pair_contact_load(law, c, radius_i, radius_j, lanes.inverse_mass_i[k],
+                            lanes.inverse_mass_j[k],
                             normal, touching ? overlap : 0.0, velocity_difference, spin_i, spin_j,
                             with_rolling, dt, history, contact_force_on_i, torque_on_i,
                             torque_on_j);

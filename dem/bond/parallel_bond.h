@@ -5,8 +5,7 @@
 // bending moment (updated incrementally from the relative motion of one step and rotated with the
 // bond axis), and breaks for good when tension + bending or shear + twist reaches its strength.
 // The contact of a bonded pair (the scene's contact law), active while the two overlap, is
-// evaluated here too, so
-// that bonded pairs stay out of the contact search. A broken bond keeps only that contact (from
+// evaluated here too, so that bonded pairs stay out of the contact search. A broken bond keeps only that contact (from
 // the step after it broke, its shear force and moments are zero) until the next neighbour-list
 // rebuild, when the pair passes to the contact search with its history. The law runs on blocks
 // of bonds, one bond per SIMD lane (parallel_bond.cc): gather the two particles of each, apply

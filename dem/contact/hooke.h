@@ -90,8 +90,9 @@ namespace floe::dem
     {
       const double sqrt_radius = std::sqrt(effective_radius);
       const double v           = characteristic_velocity;
-      return 16.0 / 15.0 * sqrt_radius * c.effective_youngs_modulus *
-             fifth_root(15.0 * effective_mass * v * v / (16.0 * sqrt_radius * c.effective_youngs_modulus));
+      const double modulus     = c.effective_youngs_modulus;
+      return 16.0 / 15.0 * sqrt_radius * modulus *
+             fifth_root(15.0 * effective_mass * v * v / (16.0 * sqrt_radius * modulus));
     }
 
     /// gamma_n = sqrt(4 m* k_n / (1 + (pi / ln e)^2)) [kg/s], for mass m* [kg] and stiffness
@@ -100,17 +101,6 @@ namespace floe::dem
     normal_damping(const Coefficients &c, const double effective_mass, const double stiffness)
     {
       return std::sqrt(c.damping_factor * effective_mass * stiffness);
-    }
-
-    /// The damping rate gamma = gamma_n / (2 m*) [1/s] of a contact of R* [m], m* [kg].
-    double
-    damping_rate(const Coefficients &c,
-                 const double        effective_radius,
-                 const double        effective_mass) const
-    {
-      return normal_damping(c, effective_mass,
-                            normal_stiffness(c, effective_radius, effective_mass)) /
-             (2.0 * effective_mass);
     }
 
     /// The force on body i of a contact (the parameters as for HertzMindlin::operator()); always
@@ -143,10 +133,9 @@ namespace floe::dem
                  const double        effective_radius,
                  double /*impact_speed*/) const
     {
-      const double rate = damping_rate(c, effective_radius, effective_mass);
-      return pi / std::sqrt(normal_stiffness(c, effective_radius, effective_mass) /
-                              effective_mass -
-                            rate * rate);
+      const double stiffness = normal_stiffness(c, effective_radius, effective_mass);
+      const double rate      = normal_damping(c, effective_mass, stiffness) / (2.0 * effective_mass);
+      return pi / std::sqrt(stiffness / effective_mass - rate * rate);
     }
 
     /// k_n d^2 / 2 [J], the elastic energy of the normal spring at overlap d [m].

@@ -86,12 +86,12 @@ namespace floe::dem
 
     const Vec3 &reference_point() const { return shape_.*Shape::reference_point; }
 
-    Parameters                            parameters_;
-    Shape                                 shape_;
-    Vec3                                  reference_at_update_;
-    bool                                  updated_ = false;
-    ContactTable                          coefficients_;
-    SingleContactCandidates               candidates_;
+    Parameters              parameters_;
+    Shape                   shape_;
+    Vec3                    reference_at_update_;
+    bool                    updated_ = false;
+    ContactTable            coefficients_;
+    SingleContactCandidates candidates_;
   };
 
   // The members are defined out of the class, so that they are not inline: each shape's header

@@ -1,11 +1,11 @@
 #pragma once
 // What every wall of the DEM shares (physics.md sections 2 and 5). A wall is rigid and infinitely
 // massive, so a particle–wall contact is the scene's contact law (contact/contact_law.h) with
-// R* = R_i and m* = m_i. Like LIGGGHTS, we treat a wall as flat at the contact whatever its curvature (a
-// cylinder of radius Rc would give 1/R* = 1/R_i + 1/Rc across its axis for a strict Hertz
-// contact; we do not mix it in). This file gives the load of one such contact and the candidate
-// list of the walls that touch a particle at most once (a plane, a cylinder). It is not a wall itself: the triangle-mesh wall
-// keeps its own, per-feature contact lists.
+// R* = R_i and m* = m_i. Like LIGGGHTS, we treat a wall as flat at the contact whatever its
+// curvature (a cylinder of radius Rc would give 1/R* = 1/R_i + 1/Rc across its axis for a strict
+// Hertz contact; we do not mix it in). This file gives the load of one such contact and the
+// candidate list of the walls that touch a particle at most once (a plane, a cylinder). It is
+// not a wall itself: the triangle-mesh wall keeps its own, per-feature contact lists.
 #include "dem/checkpoint.h"
 #include "dem/contact/contact_law.h"
 #include "dem/input_error.h"
@@ -32,8 +32,8 @@ namespace floe::dem
   };
 
   /// The load of @p law with coefficients @p c in a contact between particle @p i and a wall
-  /// (physics.md section 2, R* = R_i, m* = m_i). The contact point is the wall's nearest point, at R_i - overlap from the
-  /// centre along @p normal; the relative velocity there includes the particle's spin. The wall
+  /// (physics.md section 2, R* = R_i, m* = m_i). The contact point is the wall's nearest point,
+  /// at R_i - overlap from the centre along @p normal; the relative velocity there includes the particle's spin. The wall
   /// does not rotate, so the rolling resistance opposes the particle's own angular velocity.
   /// @param normal         unit vector from the particle centre towards the wall's nearest point
   /// @param overlap        R_i minus the distance from the centre to the wall [m], > 0
@@ -42,15 +42,15 @@ namespace floe::dem
   /// @param tangential_displacement  delta_t of this contact [m], updated
   template <class Law>
   inline WallContactLoad
-  wall_contact_load(const Law                          &law,
-                    const typename Law::Coefficients   &c,
-                    const ParticleStore                &particles,
-                    const std::size_t                   i,
-                    const Vec3                         &normal,
-                    const double                        overlap,
-                    const Vec3                         &wall_velocity,
-                    const double                        dt,
-                    Vec3                               &tangential_displacement)
+  wall_contact_load(const Law                        &law,
+                    const typename Law::Coefficients &c,
+                    const ParticleStore              &particles,
+                    const std::size_t                 i,
+                    const Vec3                       &normal,
+                    const double                      overlap,
+                    const Vec3                       &wall_velocity,
+                    const double                      dt,
+                    Vec3                             &tangential_displacement)
   {
     const double radius = particles.radius[i];
     const Vec3   lever  = (radius - overlap) * normal; // centre -> contact point
