@@ -181,16 +181,18 @@ namespace floe::dem
 
     /// The state that a bond's loads give it (physics.md 3): broken in tension + bending when
     /// sigma = F_n/A + |M_b| Rb/I >= sigma_max, in shear + twist when tau = |F_s|/A + |M_t| Rb/J
-    /// >= tau_max (the mode whose ratio, >= 1 breaks, is larger), else intact. Both sides are
-    /// multiplied by A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
+    /// >= tau_max (the mode whose ratio, >= 1 breaks, is larger), else intact. F_n is signed, or
+    /// |F_n| with @p absolute_normal_force (ParallelBondParameters). Both sides are multiplied by
+    /// A, with A Rb / I = 4 / Rb and A Rb / J = 2 / Rb.
     inline std::int64_t
     failure_state(const double normal_force, const LaneVec3 &shear, const double twist,
                   const LaneVec3 &bending, const double rb, const double tensile_strength,
-                  const double shear_strength)
+                  const double shear_strength, const bool absolute_normal_force)
     {
       const double area             = pi * rb * rb;
       const double inverse_rb       = 1.0 / rb;
-      const double tensile          = normal_force + 4.0 * inverse_rb * bending.norm();
+      const double axial_part       = absolute_normal_force ? std::abs(normal_force) : normal_force;
+      const double tensile          = axial_part + 4.0 * inverse_rb * bending.norm();
       const double shearing         = shear.norm() + 2.0 * inverse_rb * std::abs(twist);
       const double tensile_capacity = tensile_strength * area;
       const double shear_capacity   = shear_strength * area;
@@ -224,6 +226,7 @@ namespace floe::dem
       const ParallelBondParameters &material = bonds.parameters();
       const double tensile_strength = parameters.tensile_strength;
       const double shear_strength   = parameters.shear_strength;
+      const bool   absolute_normal_force = parameters.absolute_normal_force;
 #pragma GCC ivdep
       for (std::size_t k = 0; k < n; ++k)
         {
@@ -294,7 +297,7 @@ namespace floe::dem
 
           lanes.failure[k] =
             intact ? failure_state(normal_force, shear, twist, bending, stiffness.radius,
-                                   tensile_strength, shear_strength)
+                                   tensile_strength, shear_strength, absolute_normal_force)
                    : static_cast<std::int64_t>(BondState::intact);
         }
     }

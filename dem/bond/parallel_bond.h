@@ -31,6 +31,11 @@ namespace floe::dem
     double tensile_strength = 33.0e3; ///< sigma_max [Pa]
     double shear_strength   = 33.0e3; ///< tau_max [Pa]
     double formation_gap    = 1.0e-6; ///< bonds form where the gap is below this times (R_i + R_j) [-]
+    /// The normal force in the tensile criterion sigma = F_n / A + |M_b| Rb / I (physics.md 3):
+    /// false, F_n signed (Potyondy & Cundall 2004: compression lowers sigma, a bond in pure
+    /// compression never breaks in tension); true, |F_n| (the study's Eq. 8: compression counts
+    /// as tension does).
+    bool   absolute_normal_force = false;
 
     void check() const;
   };

@@ -38,7 +38,8 @@ namespace
     ParallelBondModel       model{bond_parameters()};
     MaterialTable           materials{{Material{"ice", 1.0e8, 0.3, density}}, {0.1, 0.3, 0.0}};
 
-    BondPair()
+    explicit BondPair(const ParallelBondParameters &parameters = bond_parameters())
+      : model(parameters)
     {
       particles.add(Vec3(0, 0, 0), radius, density, 0);
       particles.add(Vec3(2 * radius, 0, 0), radius, density, 0);
@@ -87,6 +88,38 @@ TEST(ParallelBond, PureTensionBreaksAtStrengthTimesArea)
   const double increment = bond_parameters().youngs_modulus / (2 * radius) * area * speed * dt;
   EXPECT_LE(last_intact_force, strength);
   EXPECT_GT(last_intact_force, strength - 1.01 * increment);
+}
+
+TEST(ParallelBond, PureCompressionBreaksOnlyUnderTheAbsoluteCriterion)
+{
+  // Two bonds pressed together at the same rate, one per criterion of the normal force.
+  ParallelBondParameters absolute = bond_parameters();
+  absolute.absolute_normal_force  = true;
+  BondPair signed_pair, absolute_pair(absolute);
+  const double dt = 1.0e-6, speed = 1.0e-3; // 1 nm per step
+  const double strength = bond_parameters().tensile_strength * area;
+  double last_intact_force = 0.0;
+  int    n = 0;
+  for (; n < 100000 && !absolute_pair.step(Vec3::Zero(), Vec3::Zero(), Vec3(-speed, 0, 0), Vec3::Zero(), dt); ++n)
+    {
+      signed_pair.step(Vec3::Zero(), Vec3::Zero(), Vec3(-speed, 0, 0), Vec3::Zero(), dt);
+      last_intact_force = absolute_pair.particles.force[1].x(); // compression pushes particle 1 back
+    }
+  ASSERT_EQ(absolute_pair.bonds.state[0], BondState::broken_tension);
+  // oracles.md (pure tension, with |F_n|): breaks at |F_n| = sigma_max A. The particles also
+  // feel the pair's Hertz contact (they overlap), so the bond's own force is taken from its
+  // stiffness: |F_n| = kn A n v dt after the n intact steps. Here the strength is 4059 increments
+  // kn A v dt exactly, so the bond breaks at that step or, by the rounding of the positions, the
+  // next: within one increment (0.025 % of the strength), 1.01 for the rounding.
+  const double increment  = bond_parameters().youngs_modulus / (2 * radius) * area * speed * dt;
+  const double bond_force = n * increment;
+  EXPECT_NEAR(bond_force, strength, 1.01 * increment);
+  EXPECT_GT(last_intact_force, 0.0);
+  // Signed (Potyondy & Cundall): compression lowers sigma, and no shear or twist arises, so the
+  // same compression (and three times more) leaves the bond intact.
+  for (int k = 0; k < 2 * n; ++k)
+    signed_pair.step(Vec3::Zero(), Vec3::Zero(), Vec3(-speed, 0, 0), Vec3::Zero(), dt);
+  EXPECT_EQ(signed_pair.bonds.state[0], BondState::intact);
 }
 
 TEST(ParallelBond, PureBendingBreaksAtStrengthTimesInertiaOverRadius)
