@@ -79,4 +79,33 @@ namespace floe::cases
       }
     return law;
   }
+
+  void
+  declare_bonds(dealii::ParameterHandler &prm, const dem::ParallelBondParameters &defaults)
+  {
+    prm.enter_subsection("Bonds");
+    prm.declare_entry("tensile strength", default_text(defaults.tensile_strength), Double(0),
+                      "sigma_max [Pa] (the study's calibration)");
+    prm.declare_entry("shear strength", default_text(defaults.shear_strength), Double(0), "tau_max [Pa]");
+    prm.declare_entry("radius ratio", default_text(defaults.radius_ratio), Double(0, 1),
+                      "lambda [-]: Rb = lambda min(R_i, R_j)");
+    prm.declare_entry("failure criterion", defaults.absolute_normal_force ? "absolute" : "signed",
+                      dealii::Patterns::Selection("signed|absolute"),
+                      "the normal force in sigma = F_n / A + |M_b| Rb / I: signed (Potyondy & Cundall: "
+                      "compression lowers sigma) or absolute, |F_n| (the study's Eq. 8)");
+    prm.leave_subsection();
+  }
+
+  void
+  parse_bonds(dealii::ParameterHandler &prm, const dem::Material &material, dem::ParallelBondParameters &bonds)
+  {
+    prm.enter_subsection("Bonds");
+    bonds.youngs_modulus        = material.youngs_modulus;
+    bonds.poisson_ratio         = material.poisson_ratio;
+    bonds.tensile_strength      = prm.get_double("tensile strength");
+    bonds.shear_strength        = prm.get_double("shear strength");
+    bonds.radius_ratio          = prm.get_double("radius ratio");
+    bonds.absolute_normal_force = prm.get("failure criterion") == "absolute";
+    prm.leave_subsection();
+  }
 } // namespace floe::cases

@@ -26,13 +26,7 @@ namespace floe::cases
                       "sheet front to the structure's waterline [m]");
     prm.declare_entry("pusher depth", default_text(d.pusher_depth), Double(0),
                       "back strip driven at the drift speed [m]");
-    prm.enter_subsection("Bonds");
-    prm.declare_entry("tensile strength", default_text(d.bonds.tensile_strength), Double(0),
-                      "sigma_max [Pa] (the study's calibration)");
-    prm.declare_entry("shear strength", default_text(d.bonds.shear_strength), Double(0), "tau_max [Pa]");
-    prm.declare_entry("radius ratio", default_text(d.bonds.radius_ratio), Double(0, 1),
-                      "lambda [-]: Rb = lambda min(R_i, R_j)");
-    prm.leave_subsection();
+    declare_bonds(prm, d.bonds);
     prm.leave_subsection();
   }
 
@@ -50,13 +44,7 @@ namespace floe::cases
     drift_speed  = prm.get_double("drift speed");
     initial_gap  = prm.get_double("initial gap");
     pusher_depth = prm.get_double("pusher depth");
-    prm.enter_subsection("Bonds");
-    bonds.youngs_modulus   = material.youngs_modulus;
-    bonds.poisson_ratio    = material.poisson_ratio;
-    bonds.tensile_strength = prm.get_double("tensile strength");
-    bonds.shear_strength   = prm.get_double("shear strength");
-    bonds.radius_ratio     = prm.get_double("radius ratio");
-    prm.leave_subsection();
+    parse_bonds(prm, material, bonds);
     prm.leave_subsection();
     dem::require_in_range("Ice/pusher depth", pusher_depth, "m", particle_diameter, dem::Bound::closed,
                           0.5 * length, dem::Bound::closed);
