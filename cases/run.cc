@@ -1,5 +1,6 @@
 #include "cases/run.h"
 
+#include "cases/json_file.h"
 #include "cases/monitors/force_series.h"
 #include "cases/monitors/penetration_check.h"
 #include "cases/monitors/progress.h"
@@ -11,7 +12,6 @@
 
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 namespace floe::cases
@@ -24,20 +24,6 @@ namespace floe::cases
     on_stop_signal(int signal)
     {
       stop_signal = signal;
-    }
-
-    /// Writes @p json to @p path through a temporary file and a rename: whole or absent.
-    void
-    write_json(const std::filesystem::path &path, const nlohmann::ordered_json &json)
-    {
-      const std::filesystem::path partial = path.string() + ".part";
-      {
-        std::ofstream out(partial);
-        out << json.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << '\n';
-        if (!out.flush())
-          throw std::runtime_error("cannot write '" + partial.string() + "'");
-      }
-      std::filesystem::rename(partial, path);
     }
   } // namespace
 

@@ -1,7 +1,10 @@
 // Scene::read: every topic declares its parameters, the scene file is read, the command line's
 // overrides are applied, and every topic parses its values. deal.II's own messages for a bad
 // file or value are cut to their one informative line.
+#include "cases/parameters/scene_file.h"
+
 #include "cases/parameters/coupling_topic.h"
+#include "cases/parameters/scene_kind.h"
 #include "cases/scene.h"
 #include "dem/input_error.h"
 
@@ -86,18 +89,14 @@ namespace floe::cases
     }
   } // namespace
 
-  Scene
-  Scene::read(const std::string &file, const std::vector<std::string> &overrides, dealii::ParameterHandler &prm)
+  void
+  read_scene_file(dealii::ParameterHandler &prm, const std::string &file, const std::vector<std::string> &overrides,
+                  const bool skip_undeclared)
   {
-    RunParameters::declare(prm);
-    IceParameters::declare(prm);
-    WaterParameters::declare(prm);
-    StructureParameters::declare(prm);
-    CouplingTopic::declare(prm);
     try
       {
         if (!file.empty())
-          prm.parse_input(file, "", false); // an entry the scene does not declare is an error, not skipped
+          prm.parse_input(file, "", skip_undeclared);
         for (const std::string &o : overrides)
           apply_override(prm, o);
       }
@@ -109,6 +108,19 @@ namespace floe::cases
       {
         throw dem::InputError(with_moves("scene '" + file + "': " + what_deal_ii_says(e)));
       }
+  }
+
+  Scene
+  Scene::read(const std::string &file, const std::vector<std::string> &overrides, dealii::ParameterHandler &prm)
+  {
+    declare_scene_kind(prm);
+    RunParameters::declare(prm);
+    IceParameters::declare(prm);
+    WaterParameters::declare(prm);
+    StructureParameters::declare(prm);
+    CouplingTopic::declare(prm);
+    read_scene_file(prm, file, overrides);
+    require_scene_kind(prm, SceneKind::cone);
     Scene scene;
     scene.run.parse(prm);
     scene.ice.parse(prm);
