@@ -9,7 +9,25 @@ namespace floe::cases
   namespace
   {
     const std::string usage = "usage: floe run|check SCENE.prm [--set section/key=value ...] [-o DIR]"
-                              " | floe run --restart DIR [--set \"Run/end time=T\"]";
+                              " | floe run --restart DIR [--set \"Run/end time=T\"]"
+                              " | floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T]"
+                              " [--set ...] [-o DIR]";
+
+    /// The number after @p option.
+    double
+    number(const std::string &option, const std::string &text)
+    {
+      std::size_t end = 0;
+      try
+        {
+          const double x = std::stod(text, &end);
+          if (end == text.size())
+            return x;
+        }
+      catch (const std::exception &)
+        {}
+      throw dem::InputError("option '" + option + "' = '" + text + "' is not a number; " + usage);
+    }
 
     /// The options after the scene (or the restart's folder), from argv[@p first].
     void
@@ -24,6 +42,10 @@ namespace floe::cases
             c.overrides.push_back(argv[++k]);
           else if (option == "-o" && !c.restart)
             c.output = argv[++k];
+          else if (option == "--target-flexural-strength" && c.command == "calibrate")
+            c.target_flexural_strength = number(option, argv[++k]);
+          else if (option == "--tolerance" && c.command == "calibrate")
+            c.tolerance = number(option, argv[++k]);
           else
             throw dem::InputError("unknown option '" + option + "'; " + usage);
         }
@@ -36,7 +58,7 @@ namespace floe::cases
     if (argc < 3)
       throw dem::InputError(usage);
     CommandLine c{argv[1], argv[2], "", {}};
-    if (c.command != "run" && c.command != "check")
+    if (c.command != "run" && c.command != "check" && c.command != "calibrate")
       throw dem::InputError("unknown command '" + c.command + "'; " + usage);
     int first_option = 3;
     if (c.scene_file == "--restart")
@@ -54,7 +76,8 @@ namespace floe::cases
         throw dem::InputError("override '" + o + "': a restart continues the run's own scene; only Run/... "
                               "(the end time, output intervals) may change");
     if (c.output.empty())
-      c.output = "out/" + std::filesystem::path(c.scene_file).stem().string();
+      c.output = "out/" + std::filesystem::path(c.scene_file).stem().string() +
+                 (c.command == "calibrate" ? "-calibration" : "");
     return c;
   }
 } // namespace floe::cases

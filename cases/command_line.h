@@ -3,6 +3,8 @@
 //   floe run   SCENE.prm [--set section/key=value ...] [-o DIR]
 //   floe run   --restart DIR [--set "Run/end time=T"]
 //   floe check SCENE.prm [--set section/key=value ...]
+//   floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T] [--set ...] [-o DIR]
+//     (a four-point bending scene: the bond strength that gives the flexural strength SIGMA [Pa])
 #include <string>
 #include <vector>
 
@@ -10,14 +12,17 @@ namespace floe::cases
 {
   struct CommandLine
   {
-    std::string              command;    ///< run | check
+    std::string              command;    ///< run | check | calibrate
     std::string              scene_file; ///< for a restart: DIR/scene.prm
     std::string              output;     ///< the output folder (default out/<scene name>)
     std::vector<std::string> overrides;  ///< "section/key=value"
     bool                     restart = false; ///< continue the run in `output`
+    double                   target_flexural_strength = 0.0;  ///< calibrate: [Pa]
+    double                   tolerance                = 0.02; ///< calibrate: relative [-]
   };
 
   /// Throws dem::InputError with the usage for a command line that is not one of the above; a
-  /// restart may override only Run/... values.
+  /// restart may override only Run/... values. The default output
+  /// folder is out/<scene name> (calibrate: out/<scene name>-calibration).
   CommandLine parse_command_line(int argc, char **argv);
 } // namespace floe::cases

@@ -4,11 +4,17 @@
 //   floe run   SCENE.prm [--set section/key=value ...] [-o DIR]
 //   floe run   --restart DIR [--set "Run/end time=T"]
 //   floe check SCENE.prm [--set section/key=value ...]
+//   floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T] [--set ...] [-o DIR]
+// A scene's top-level entry `scene` says its kind: cone (the default) or four-point bending
+// (cases/bending/bending_command.h).
 //
 // Exit status: 0 done; 1 an error of the program or the machine (a file that cannot be
 // written); 2 an input error (nothing written); 3 the run became unstable (what it wrote is
-// kept); 128 + the signal when interrupted (a checkpoint written).
+// kept); 4 a calibration that did not converge; 128 + the signal when interrupted (a checkpoint
+// written).
+#include "cases/bending/bending_command.h"
 #include "cases/command_line.h"
+#include "cases/parameters/scene_kind.h"
 #include "cases/run.h"
 #include "dem/input_error.h"
 #include "structure/parameter_error.h"
@@ -26,6 +32,11 @@ namespace
   int
   check_or_run(const cases::CommandLine &c)
   {
+    if (cases::read_scene_kind(c.scene_file, c.overrides) == cases::SceneKind::four_point_bending)
+      return cases::bending::run_bending_command(c);
+    if (c.command == "calibrate")
+      throw dem::InputError("floe calibrate takes a four-point bending scene ('set scene = four-point bending'); '" +
+                            c.scene_file + "' is a cone scene");
     dealii::ParameterHandler prm;
     const cases::Scene scene = cases::Scene::read(c.scene_file, c.overrides, prm);
     if (scene.run.threads > 0)

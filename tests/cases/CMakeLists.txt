@@ -1,5 +1,11 @@
 # The cases' units (GoogleTest, against floe_cases), and end-to-end tests of the floe executable.
 floe_test_folder(cases MPI_MAIN LIBS floe_cases)
+# The bending tests read the scene files they test.
+foreach(name cases_test_bending cases_test_long_bending)
+  if(TARGET ${name})
+    target_compile_definitions(${name} PRIVATE FLOE_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+  endif()
+endforeach()
 foreach(mode elastic rigid)
   add_test(NAME cases.RestartedRunMatchesTheUninterruptedOne.${mode}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm
