@@ -89,14 +89,13 @@ namespace floe::cases::bending
       return height;
     }
 
-    /// A roller across the beam (axis along y) at @p x, @p z, moving at @p velocity.
+    /// A roller across the beam (axis along y) through @p axis_point, moving at @p velocity.
     dem::CylinderWall
-    roller(const std::string &name, const double x, const double y, const double z, const Vec3 &velocity,
-           const BendingParameters &p)
+    roller(const std::string &name, const Vec3 &axis_point, const Vec3 &velocity, const BendingParameters &p)
     {
       dem::CylinderWallParameters c;
       c.name        = name;
-      c.axis_point  = Vec3(x, y, z);
+      c.axis_point  = axis_point;
       c.axis        = Vec3::UnitY();
       c.radius      = p.loading.roller_radius;
       c.half_length = 0.5 * p.beam.width + (0.5 + roller_overhang_in_diameters) * p.beam.particle_diameter;
@@ -104,48 +103,66 @@ namespace floe::cases::bending
       c.velocity    = velocity;
       return dem::CylinderWall(c);
     }
+
+    /// The DEM system of the beam @p particles: bonded, gravity off, the run's step and damping.
+    std::unique_ptr<dem::System>
+    beam_system(dem::ParticleStore particles, const BendingParameters &p)
+    {
+      dem::SystemParameters system;
+      system.gravity       = Vec3::Zero();
+      system.time_step     = p.run.time_step;
+      system.local_damping = p.run.local_damping;
+      auto s = std::make_unique<dem::System>(
+        std::move(particles), dem::MaterialTable({p.beam.material}, p.beam.interaction, p.beam.contact_law), system);
+      s->add_bonds(p.beam.bonds);
+      return s;
+    }
   } // namespace
 
   FourPointBending::FourPointBending(const BendingParameters &parameters)
     : parameters_(parameters)
   {
     parameters_.check();
-    const BeamParameters    &beam    = parameters_.beam;
-    const LoadingParameters &loading = parameters_.loading;
+    const BeamParameters    &beam      = parameters_.beam;
+    const LoadingParameters &loading   = parameters_.loading;
     dem::ParticleStore       particles = beam_particles(beam);
     geometry_ = {loading.span, loading.pin_spacing, strip_width(particles, beam),
                  dem::hcp_sheet_thickness(beam.particle_diameter, beam.n_layers)};
-
-    const Vec3   centre = centre_of(particles);
-    const double x_1 = centre.x() - 0.5 * loading.span, x_2 = centre.x() + 0.5 * loading.span;
-    midspan_ids_ = ids_near(particles, {centre.x()}, beam.particle_diameter);
-    support_ids_ = ids_near(particles, {x_1, x_2}, beam.particle_diameter);
-
-    dem::SystemParameters system;
-    system.gravity       = Vec3::Zero();
-    system.time_step     = parameters_.run.time_step;
-    system.local_damping = parameters_.run.local_damping;
-    system_ = std::make_unique<dem::System>(std::move(particles),
-                                            dem::MaterialTable({beam.material}, beam.interaction, beam.contact_law),
-                                            system);
-    system_->add_bonds(beam.bonds);
-    // Each roller touches the beam's nearest particle at t = 0, the supports from below and the
-    // pins from above, so that the pins' displacement counts from their first contact.
-    const Vec3   down(0.0, 0.0, -loading.pin_speed);
-    const double x_pin_1 = centre.x() - 0.5 * loading.pin_spacing, x_pin_2 = centre.x() + 0.5 * loading.pin_spacing;
-    const dem::ParticleStore &beam_now = system_->particles();
-    const double              r        = loading.roller_radius;
-    system_->add_wall(roller("support 1", x_1, centre.y(), touching_axis_height(beam_now, x_1, r, -1), Vec3::Zero(),
-                             parameters_));
-    system_->add_wall(roller("support 2", x_2, centre.y(), touching_axis_height(beam_now, x_2, r, -1), Vec3::Zero(),
-                             parameters_));
-    system_->add_wall(roller("pin 1", x_pin_1, centre.y(), touching_axis_height(beam_now, x_pin_1, r, 1), down,
-                             parameters_));
-    system_->add_wall(roller("pin 2", x_pin_2, centre.y(), touching_axis_height(beam_now, x_pin_2, r, 1), down,
-                             parameters_));
+    const double centre = centre_of(particles).x();
+    midspan_ids_        = ids_near(particles, {centre}, beam.particle_diameter);
+    support_ids_ = ids_near(particles, {centre - 0.5 * loading.span, centre + 0.5 * loading.span}, beam.particle_diameter);
+    system_      = beam_system(std::move(particles), parameters_);
+    add_rollers();
     system_->initialize();
     midspan_height_0_ = mean_height(midspan_ids_);
     support_height_0_ = mean_height(support_ids_);
+  }
+
+  // Each roller touches the beam's nearest particle at t = 0, the supports from below and the
+  // pins from above, so that the pins' displacement counts from their first contact.
+  void
+  FourPointBending::add_rollers()
+  {
+    const LoadingParameters  &loading = parameters_.loading;
+    const dem::ParticleStore &beam    = system_->particles();
+    const Vec3                centre  = centre_of(beam);
+    const Vec3                down(0.0, 0.0, -loading.pin_speed);
+    const struct
+    {
+      const char *name;
+      double      offset; ///< from mid-span along x [m]
+      int         side;   ///< 1 above the beam, -1 below
+      Vec3        velocity;
+    } rollers[] = {{"support 1", -0.5 * loading.span, -1, Vec3::Zero()},
+                   {"support 2", 0.5 * loading.span, -1, Vec3::Zero()},
+                   {"pin 1", -0.5 * loading.pin_spacing, 1, down},
+                   {"pin 2", 0.5 * loading.pin_spacing, 1, down}};
+    for (const auto &r : rollers)
+      {
+        const double x = centre.x() + r.offset;
+        const double z = touching_axis_height(beam, x, loading.roller_radius, r.side);
+        system_->add_wall(roller(r.name, Vec3(x, centre.y(), z), r.velocity, parameters_));
+      }
   }
 
   std::vector<BendingSample>

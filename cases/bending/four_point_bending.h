@@ -39,6 +39,7 @@ namespace floe::cases::bending
     std::vector<BendingSample> run(const std::function<void(const BendingSample &)> &on_sample = {});
 
   private:
+    void          add_rollers();
     BendingSample sample() const;
     bool          failed(const BendingSample &now, double peak_stress) const;
     double        mean_height(const std::vector<std::uint32_t> &ids) const;

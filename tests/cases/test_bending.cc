@@ -134,14 +134,16 @@ namespace
     return BendingParameters::read(std::string(FLOE_CASES_DIR) + "/" + name, overrides, prm);
   }
 
-  /// The peak flexural strength [Pa] of the cone scenes' ice beam at bond strength @p x [Pa],
-  /// the pins at @p pin_speed [m/s].
+  /// The peak flexural strength [Pa] at bond strength @p x [Pa] of a short beam of the cone
+  /// scenes' ice: half the span of bending_cone_ice.prm (L/h = 5, 60 particles), its pins at
+  /// 0.4 mm/s, which is quasi-static for it (its peak at 0.2 mm/s differs by 0.01 %).
   double
-  cone_ice_peak(const double x, const double pin_speed)
+  short_cone_ice_peak(const double x)
   {
-    BendingParameters p = scene("bending_cone_ice.prm");
+    BendingParameters p = scene("bending_cone_ice.prm", {"Beam/length=0.112", "Loading/span=0.112",
+                                                         "Loading/pin spacing=0.028", "Loading/pin speed=4e-4",
+                                                         "Loading/max pin displacement=5e-4"});
     p.beam.bonds.tensile_strength = p.beam.bonds.shear_strength = x;
-    p.loading.pin_speed                                      = pin_speed;
     FourPointBending test(p);
     return find_peak(test.run()).stress;
   }
@@ -177,14 +179,14 @@ TEST(FourPointBending, ElasticSlopeGivesTheInputModulusWithinThePackingsFactor)
 
 TEST(FourPointBending, CalibrationOnASmallBeamReachesItsTarget)
 {
-  // The cone scenes' ice beam calibrated to the study's 38 kPa (cases.md section 1), its pins
-  // at 1 mm/s (five times the scene's: the search is tested, not the test's quasi-statics).
+  // A short beam of the cone scenes' ice calibrated to the study's 38 kPa (cases.md section 1).
   const CalibrationTarget target{38.0e3, 0.02, 33.0e3};
-  const CalibrationResult r =
-    calibrate_bond_strength([](const double x) { return cone_ice_peak(x, 1.0e-3); }, target);
+  const CalibrationResult r = calibrate_bond_strength(short_cone_ice_peak, target);
   ASSERT_TRUE(r.converged) << r.message;
   EXPECT_LE(std::abs(r.flexural_strength - 38.0e3), 0.02 * 38.0e3);
   // The result is a run of the test: the same bond strength gives the same peak (deterministic).
-  EXPECT_EQ(cone_ice_peak(r.bond_strength, 1.0e-3), r.flexural_strength);
+  EXPECT_EQ(short_cone_ice_peak(r.bond_strength), r.flexural_strength);
+  // Nearly proportional (the search's premise): bracketed by the first proportional guess.
+  EXPECT_LE(r.runs.size(), 4u);
   std::printf("calibrated bond strength %.6g Pa in %zu runs\n", r.bond_strength, r.runs.size());
 }
