@@ -84,7 +84,8 @@ namespace floe::cases::bending
       prm.enter_subsection("Run");
       prm.declare_entry("time step", default_text(d.time_step), Double(0), "[s]; 0 picks the recommended step");
       prm.declare_entry("local damping", default_text(d.local_damping), Double(0, 1),
-                        "Cundall's local damping alpha [-], in [0, 1): quasi-static loading");
+                        "Cundall's local damping alpha [-], in [0, 1); 0: none, as in the cone runs (0.7 raises the "
+                        "peak after the first broken bonds, cases/bending_cone_ice.prm)");
       prm.declare_entry("sample interval", default_text(d.sample_interval), Double(0),
                         "between rows of bending.csv [s]; 0: 1/2000 of max pin displacement / pin speed");
       prm.declare_entry("stop fraction", default_text(d.stop_fraction), Double(0, 1),

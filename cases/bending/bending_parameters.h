@@ -47,8 +47,9 @@ namespace floe::cases::bending
   struct TestRunParameters
   {
     double time_step       = 0.0; ///< [s]; 0 picks the recommended step
-    /// Cundall's local damping alpha [-] (dem::SystemParameters): quasi-static loading
-    double local_damping   = 0.7;
+    /// Cundall's local damping alpha [-] (dem::SystemParameters). None by default: the test is
+    /// quasi-static without it, and the cone runs that its bond strength is for have none
+    double local_damping   = 0.0;
     double sample_interval = 0.0; ///< between rows of bending.csv [s]; 0: 1/2000 of the loading time
     /// After a bond broke, the run ends when the flexural stress falls below this fraction of
     /// its peak [-]: the beam has failed

@@ -2,9 +2,11 @@
 // The four-point bending test of cases.md section 1 as a DEM scene: an HCP beam of bonded
 // spheres on two supports, bent by two pins that move down at a constant slow speed, its curve
 // (pin force and mid-span deflection against time) sampled into BendingSamples. It is
-// quasi-static: the pins move slowly against the beam's first bending period, and Cundall's local
-// damping (Run/local damping) takes out the kinetic energy that the loading and each broken bond
-// release. Gravity is off: the study's test is in situ, on a beam floating in the sheet, whose
+// quasi-static because the pins move slowly against the beam's first bending period (the scenes
+// take about 60 periods to the peak; halving the speed changes the peak by less than 0.01 %).
+// Cundall's local damping (Run/local damping) is off by default: the cone runs whose bond
+// strength the test calibrates have none, and with it (0.7) the beam carries more after its first
+// broken bonds, the damping taking up the energy that each break releases. Gravity is off: the study's test is in situ, on a beam floating in the sheet, whose
 // weight the water carries and not the supports, and the flexural formula counts the pin load
 // alone; so there is no water either. Supports and pins are steel cylinders (dem::CylinderWall)
 // across the beam, the supports touching its bottom under the end columns, the pins its top.

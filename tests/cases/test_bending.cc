@@ -136,7 +136,7 @@ namespace
 
   /// The peak flexural strength [Pa] at bond strength @p x [Pa] of a short beam of the cone
   /// scenes' ice: half the span of bending_cone_ice.prm (L/h = 5, 60 particles), its pins at
-  /// 0.4 mm/s, which is quasi-static for it (its peak at 0.2 mm/s differs by 0.01 %).
+  /// 0.4 mm/s, which is quasi-static for it (its peak at 0.2 mm/s is 0.24 % higher).
   double
   short_cone_ice_peak(const double x)
   {
@@ -151,8 +151,8 @@ namespace
 
 TEST(FourPointBending, ElasticSlopeGivesTheInputModulusWithinThePackingsFactor)
 {
-  // The cone scenes' ice beam with unbreakable bonds, bent to 0.12 mm at the pins (about half
-  // the deflection of its peak at 33 kPa): elastic throughout.
+  // The cone scenes' ice beam with unbreakable bonds, bent to 0.12 mm at the pins (most of the
+  // way to its first broken bond at 33 kPa): elastic throughout.
   BendingParameters p = scene("bending_cone_ice.prm", {"Beam/Bonds/tensile strength=1e9",
                                                        "Beam/Bonds/shear strength=1e9",
                                                        "Loading/max pin displacement=1.2e-4"});
