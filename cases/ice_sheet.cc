@@ -32,8 +32,6 @@ namespace floe::cases
   dem::ParticleStore
   make_ice_sheet(const IceParameters &ice, const WaterParameters &water, const structure::ConeGeometry &cone)
   {
-    const double thickness = dem::hcp_sheet_thickness(ice.particle_diameter, ice.n_layers);
-    const double draft     = water.enabled ? ice.material.density / water.model.density * thickness : 0.0;
     dem::HcpSheetParameters sheet;
     // The lattice's x is the drift direction: its "width" (x) is the ice's length along the
     // drift, its "length" (y) the ice's width across it.
@@ -42,13 +40,15 @@ namespace floe::cases
     sheet.particle_diameter = ice.particle_diameter;
     sheet.n_layers          = ice.n_layers;
     sheet.density           = ice.material.density;
-    sheet.origin            = Vec3(sheet_back(ice, cone), -0.5 * ice.width, -draft);
+    sheet.origin            = Vec3(sheet_back(ice, cone), -0.5 * ice.width, 0.0);
     sheet.check();
 
     dem::ParticleStore particles;
     dem::add_hcp_sheet(particles, sheet);
+    const double shift = water.enabled ? dem::floating_shift(particles, water.model) : 0.0;
     for (std::size_t i = 0; i < particles.size(); ++i)
       {
+        particles.position[i].z() += shift;
         particles.velocity[i] = Vec3(ice.drift_speed, 0.0, 0.0);
         if (particles.position[i].x() < sheet.origin.x() + ice.pusher_depth)
           particles.motion[i] = dem::Motion::prescribed;

@@ -11,8 +11,8 @@
 
 namespace floe::cases
 {
-  /// The sheet of @p ice: floating at its equilibrium draft (in @p water; at z = 0 in a dry
-  /// scene), its front initial_gap off the cone's waterline, spanning y in [-width/2, width/2]
+  /// The sheet of @p ice: floating at the equilibrium draft of its packing (in @p water: its
+  /// spheres' buoyancy equals its weight; its bottom at z = 0 in a dry scene), its front initial_gap off the cone's waterline, spanning y in [-width/2, width/2]
   /// and x over its length behind the front; every particle drifts at the drift speed along +x,
   /// and the back strip of pusher depth is prescribed to keep doing so.
   dem::ParticleStore make_ice_sheet(const IceParameters &ice, const WaterParameters &water,

@@ -4,11 +4,13 @@
 //   floe run   SCENE.prm [--set section/key=value ...] [-o DIR]
 //   floe run   --restart DIR [--set "Run/end time=T"]
 //   floe check SCENE.prm [--set section/key=value ...]
+//   floe report DIR [DIR ...] [-o DIR]
 //
 // Exit status: 0 done; 1 an error of the program or the machine (a file that cannot be
 // written); 2 an input error (nothing written); 3 the run became unstable (what it wrote is
 // kept); 128 + the signal when interrupted (a checkpoint written).
 #include "cases/command_line.h"
+#include "cases/report.h"
 #include "cases/run.h"
 #include "dem/input_error.h"
 #include "structure/parameter_error.h"
@@ -42,6 +44,8 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1); // Trilinos, for the structure
   try
     {
+      if (argc >= 2 && std::string(argv[1]) == "report")
+        return cases::write_reports(argc - 2, argv + 2);
       return check_or_run(cases::parse_command_line(argc, argv));
     }
   catch (const std::exception &e)

@@ -1,6 +1,7 @@
 #include "cases/run.h"
 
 #include "cases/monitors/force_series.h"
+#include "cases/monitors/load_analysis.h"
 #include "cases/monitors/penetration_check.h"
 #include "cases/monitors/progress.h"
 #include "cases/monitors/response_series.h"
@@ -116,7 +117,9 @@ namespace floe::cases
     const std::filesystem::path  &folder = options_.folder;
     const structure::ConeGeometry &cone  = scene_.structure.model.cone;
     monitors_.push_back(std::make_unique<RunSummary>(simulation_, clock_, options_.scene_file));
-    monitors_.push_back(std::make_unique<ForceSeries>(simulation_, folder, run.force_interval));
+    monitors_.push_back(std::make_unique<ForceSeries>(simulation_, cone, folder, run.force_interval));
+    monitors_.push_back(std::make_unique<LoadAnalysis>(simulation_, scene_.analysis, cone, scene_.ice.drift_speed,
+                                                       scene_.structure.interaction.friction, folder));
     if (simulation_.structure)
       monitors_.push_back(std::make_unique<PenetrationCheck>(simulation_, cone, run.force_interval));
     if (simulation_.flexible_structure())

@@ -1,9 +1,10 @@
 #pragma once
-// A scene: every parameter of a run, by topic (run, ice, water, structure, coupling), and what
+// A scene: every parameter of a run, by topic (run, ice, water, structure, coupling, analysis), and what
 // it builds. read() takes a scene file (.prm, deal.II's ParameterHandler) and command-line
 // overrides; build() turns the parameters into the simulation: the ice sheet and its DEM system,
 // the structure (rigid, elastic or modal) with its surface as the DEM's wall, and the loop that
 // couples them.
+#include "cases/parameters/analysis_parameters.h"
 #include "cases/parameters/ice_parameters.h"
 #include "cases/parameters/run_parameters.h"
 #include "cases/parameters/structure_parameters.h"
@@ -25,6 +26,7 @@ namespace floe::cases
     WaterParameters              water;
     StructureParameters          structure;
     coupling::CouplingParameters coupling;
+    AnalysisParameters           analysis;
 
     /// Declares every parameter in @p prm, reads @p file, then applies the "section/key=value"
     /// @p overrides. Throws dem::InputError (the structure's own checks: structure::ParameterError)

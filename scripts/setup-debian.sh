@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make ccache libeigen3-dev libgtest-dev libvtk9-dev libdeal.ii-dev libsuitesparse-dev
-          nlohmann-json3-dev jq)
+          nlohmann-json3-dev jq pkg-config libfftw3-dev python3-matplotlib python3-numpy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

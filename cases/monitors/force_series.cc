@@ -1,59 +1,32 @@
 #include "cases/monitors/force_series.h"
 
-#include <cmath>
-
 namespace floe::cases
 {
   namespace
   {
-    const std::vector<std::string> columns{"t_s",   "Fx_N",   "Fy_N",         "Fz_N",     "Mx_Nm",
-                                           "My_Nm", "Mz_Nm", "broken_bonds", "particles"};
+    const std::vector<std::string> columns{
+      "t_s",   "Fx_N",  "Fy_N",  "Fz_N",           "Mx_waterline_Nm", "My_waterline_Nm", "Mz_Nm", "Mx_foundation_Nm",
+      "My_foundation_Nm", "broken_bonds", "particles"};
   }
 
-  void
-  RunningStatistics::add(const double x)
-  {
-    max = std::max(max, x), min = std::min(min, x), sum += x, sum_squares += x * x, ++n;
-  }
-
-  double
-  RunningStatistics::mean() const
-  {
-    return n ? sum / n : 0.0;
-  }
-
-  double
-  RunningStatistics::standard_deviation() const
-  {
-    return n ? std::sqrt(std::max(0.0, sum_squares / n - mean() * mean())) : 0.0;
-  }
-
-  ForceSeries::ForceSeries(const Simulation &simulation, const std::filesystem::path &folder, const double interval)
+  ForceSeries::ForceSeries(const Simulation &simulation, const structure::ConeGeometry &cone,
+                           const std::filesystem::path &folder, const double interval)
     : CsvSeries(simulation, folder / "forces.csv", columns, interval)
+    , waterline_(cone.centre.x(), cone.centre.y(), 0.0)
+    , foundation_(cone.centre.x(), cone.centre.y(), -cone.shaft_depth)
   {}
 
+  // The wall's moment is about the global origin; about a point p it is M - p x F.
   std::vector<double>
   ForceSeries::row()
   {
     const dem::System           &system = *simulation_.system;
     const dem::TriangleMeshWall &wall   = simulation_.wall();
     const dem::Vec3 f = wall.total_force(), m = wall.total_moment();
-    for (int k = 0; k < 3; ++k)
-      force_[k].add(f[k]);
-    return {system.time(), f.x(), f.y(), f.z(), m.x(), m.y(), m.z(),
-            static_cast<double>(system.broken_bonds().size()),
+    const dem::Vec3 at_waterline = m - waterline_.cross(f), at_foundation = m - foundation_.cross(f);
+    return {system.time(),     f.x(),           f.y(),           f.z(),
+            at_waterline.x(),  at_waterline.y(), at_waterline.z(), at_foundation.x(),
+            at_foundation.y(), static_cast<double>(system.broken_bonds().size()),
             static_cast<double>(system.particles().size())};
-  }
-
-  void
-  ForceSeries::finish(nlohmann::ordered_json &summary)
-  {
-    CsvSeries::finish(summary);
-    const char *names[] = {"Fx", "Fy", "Fz"};
-    for (int k = 0; k < 3; ++k)
-      summary["forces"][names[k]] = {{"max", force_[k].max},
-                                     {"min", force_[k].min},
-                                     {"mean", force_[k].mean()},
-                                     {"std", force_[k].standard_deviation()}};
   }
 } // namespace floe::cases

@@ -1,37 +1,23 @@
 #pragma once
-// forces.csv: the force [N] and moment [N m] of the ice on the structure against time, with the
-// broken bonds and the particles left, every Run/force interval; and the running statistics of
-// the force (max, min, mean, standard deviation) for summary.json. The moment is about the
-// global origin, which lies on the cone's axis at the waterline (the cone's centre is (0, 0));
-// the force is the one on the structure, +x the drift direction, +z up.
+// forces.csv: the force [N] of the ice on the structure against time, its moment [N m] about the
+// cone's axis at the waterline and about the foundation (the axis at the shaft's bottom, what a
+// designer checks the foundation for), with the broken bonds and the particles left, every
+// Run/force interval. The force is the one on the structure, +x the drift direction, +z up. Its
+// statistics are the load analysis's (load_analysis.h), over every step of the window.
 #include "cases/monitors/csv_series.h"
-
-#include <cmath>
+#include "structure/cone_geometry.h"
 
 namespace floe::cases
 {
-  /// Running max, min, mean and standard deviation of one quantity.
-  struct RunningStatistics
-  {
-    double max = -HUGE_VAL, min = HUGE_VAL, sum = 0.0, sum_squares = 0.0;
-    long   n = 0;
-
-    void   add(double x);
-    double mean() const;
-    double standard_deviation() const;
-  };
-
   class ForceSeries : public CsvSeries
   {
   public:
-    ForceSeries(const Simulation &simulation, const std::filesystem::path &folder, double interval);
-
-    void finish(nlohmann::ordered_json &summary) override;
+    ForceSeries(const Simulation &simulation, const structure::ConeGeometry &cone,
+                const std::filesystem::path &folder, double interval);
 
   private:
     std::vector<double> row() override;
-    void                archive_extra(dem::StateArchive &archive) override { archive(force_); }
 
-    RunningStatistics force_[3];
+    dem::Vec3 waterline_, foundation_; ///< the moments' reference points [m]
   };
 } // namespace floe::cases

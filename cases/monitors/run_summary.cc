@@ -24,8 +24,9 @@ namespace floe::cases
     summary["version"]         = std::string("floe ") + FLOE_VERSION + ", deal.II " + DEAL_II_PACKAGE_VERSION;
     summary["sign_convention"] = "force on the structure, global frame: +x the drift direction, +z up (a "
                                  "downward-breaking cone is pushed up: Fz > 0)";
-    summary["moment_reference_point_m"] = {0.0, 0.0, 0.0};
-    summary["moment_reference"]         = "the global origin: the cone's axis at the waterline";
+    summary["moment_reference"] = "forces.csv: Mx_waterline, My_waterline and Mz about the cone's axis at the "
+                                  "waterline; Mx_foundation and My_foundation about the axis at the foundation (the "
+                                  "shaft's bottom)";
     summary["particles"]                 = system.particles().size();
     summary["bonds_initial"]             = system.n_bonds_initial();
     summary["bonds_broken"]              = system.broken_bonds().size();
@@ -81,6 +82,34 @@ namespace floe::cases
             {"natural_frequencies_hz", s->natural_frequencies()}};
   }
 
+  // The load analysis's statistics over its window, each with its uncertainty.
+  void
+  RunSummary::print_loads(const ordered_json &summary)
+  {
+    const ordered_json &forces = summary.at("forces");
+    const ordered_json &window = summary.at("analysis").at("window");
+    if (forces.is_null())
+      {
+        std::printf("force on the structure: the run ended before the analysis window opened (Analysis/start "
+                    "time)\n");
+        return;
+      }
+    const auto estimate = [&](const char *component, const char *statistic) {
+      const ordered_json &e = forces.at(component).at(statistic);
+      char                text[64];
+      std::snprintf(text, sizeof text, "%.4g +- %.2g", e.at("value").get<double>(), e.at("uncertainty").get<double>());
+      return std::string(text);
+    };
+    std::printf("force on the structure [N] from t = %.3g s: Fx max %s mean %s std %s; Fz max %s mean %s\n",
+                window.at("start_s").get<double>(), estimate("Fx", "max").c_str(), estimate("Fx", "mean").c_str(),
+                estimate("Fx", "std").c_str(), estimate("Fz", "max").c_str(), estimate("Fz", "mean").c_str());
+    const ordered_json &spectra = summary.at("analysis").at("spectra");
+    if (spectra.contains("Fx"))
+      std::printf("dominant frequency of Fx %.3g Hz (resolution %.3g Hz)\n",
+                  spectra.at("Fx").at("dominant_frequency_Hz").get<double>(),
+                  spectra.at("resolution_Hz").get<double>());
+  }
+
   void
   RunSummary::print(const ordered_json &summary, const std::string &status, const std::string &folder)
   {
@@ -91,9 +120,7 @@ namespace floe::cases
                 status.c_str(), static_cast<unsigned long long>(count("steps")), number(summary, "simulated_time"),
                 number(summary, "wall_seconds"), number(summary, "particle_steps_per_second"), count("bonds_broken"),
                 count("lost_particles"), folder.c_str());
-    const ordered_json &fx = summary.at("forces").at("Fx"), &fz = summary.at("forces").at("Fz");
-    std::printf("force on the structure [N]: Fx max %.3f mean %.3f std %.3f; Fz max %.3f mean %.3f\n",
-                number(fx, "max"), number(fx, "mean"), number(fx, "std"), number(fz, "max"), number(fz, "mean"));
+    print_loads(summary);
     const ordered_json &t = summary.at("time_split_s");
     std::printf("time [s]: DEM %.2f, mapping %.2f, structure %.2f, output %.2f, total %.2f\n", number(t, "dem"),
                 number(t, "mapping"), number(t, "structure"), number(t, "output"), number(summary, "wall_seconds"));

@@ -3,7 +3,7 @@
 // the sign convention and the moment's reference point, particles and bonds, steps and time,
 // wall time and speed, the energies of the ice and (elastic, modal) of the interface and the
 // structure, the structure's model and cost, and the wall time by phase. The other monitors add
-// their own parts (the force statistics: ForceSeries) after it.
+// their own parts (the force statistics and the analysis: LoadAnalysis) after it.
 #include "cases/monitor.h"
 #include "cases/run_clock.h"
 #include "cases/simulation.h"
@@ -23,6 +23,7 @@ namespace floe::cases
     static void print(const nlohmann::ordered_json &summary, const std::string &status, const std::string &folder);
 
   private:
+    static void            print_loads(const nlohmann::ordered_json &summary);
     nlohmann::ordered_json energy() const;
     nlohmann::ordered_json structure() const;
 

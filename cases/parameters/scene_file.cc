@@ -94,6 +94,7 @@ namespace floe::cases
     WaterParameters::declare(prm);
     StructureParameters::declare(prm);
     CouplingTopic::declare(prm);
+    AnalysisParameters::declare(prm);
     try
       {
         if (!file.empty())
@@ -113,8 +114,11 @@ namespace floe::cases
     scene.run.parse(prm);
     scene.ice.parse(prm);
     scene.water.parse(prm);
+    if (scene.water.current_follows_drift)
+      scene.water.model.current_velocity = dem::Vec3(scene.ice.drift_speed, 0.0, 0.0);
     scene.structure.parse(prm);
     CouplingTopic::parse(prm, scene.coupling);
+    scene.analysis.parse(prm);
     return scene;
   }
 } // namespace floe::cases

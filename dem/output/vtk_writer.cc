@@ -144,35 +144,49 @@ namespace floe::dem
       return 2.0 * std::abs(force.dot(twice_area_normal)) / (twice_area * twice_area);
     }
 
+    /// The triangles as polygons over @p vertices, without data.
+    Pointer<vtkPolyData>
+    mesh_geometry(const std::vector<Vec3> &vertices, const std::vector<std::array<std::uint32_t, 3>> &triangles)
+    {
+      std::vector<vtkIdType> corners;
+      corners.reserve(3 * triangles.size());
+      for (std::size_t t = 0; t < triangles.size(); ++t)
+        for (const std::uint32_t v : triangles[t])
+          {
+            if (v >= vertices.size())
+              throw std::invalid_argument("VTK output: triangle " + std::to_string(t) + " refers to vertex " +
+                                          std::to_string(v) + " of " + std::to_string(vertices.size()));
+            corners.push_back(v);
+          }
+      auto data = Pointer<vtkPolyData>::New();
+      data->SetPoints(make_points(vertices));
+      data->SetPolys(make_cells(corners, 3));
+      return data;
+    }
+
+    /// Throws unless @p values holds one entry per triangle.
+    template <typename T>
+    void
+    require_one_per_triangle(const std::vector<T> &values, const std::string &what, const std::size_t n_triangles)
+    {
+      if (values.size() != n_triangles)
+        throw std::invalid_argument("VTK output: " + std::to_string(values.size()) + " " + what + " for " +
+                                    std::to_string(n_triangles) + " triangles");
+    }
+
     Pointer<vtkPolyData>
     mesh_polydata(const std::vector<Vec3>                         &vertices,
                   const std::vector<std::array<std::uint32_t, 3>> &triangles,
                   const std::vector<Vec3>                         &triangle_forces)
     {
-      if (triangle_forces.size() != triangles.size())
-        throw std::invalid_argument("VTK output: " + std::to_string(triangle_forces.size()) +
-                                    " triangle forces for " + std::to_string(triangles.size()) +
-                                    " triangles");
-      std::vector<vtkIdType> corners;
-      std::vector<double>    pressure(triangles.size());
-      corners.reserve(3 * triangles.size());
+      require_one_per_triangle(triangle_forces, "triangle forces", triangles.size());
+      auto                data = mesh_geometry(vertices, triangles);
+      std::vector<double> pressure(triangles.size());
       for (std::size_t t = 0; t < triangles.size(); ++t)
         {
-          for (const std::uint32_t v : triangles[t])
-            {
-              if (v >= vertices.size())
-                throw std::invalid_argument("VTK output: triangle " + std::to_string(t) +
-                                            " refers to vertex " + std::to_string(v) + " of " +
-                                            std::to_string(vertices.size()));
-              corners.push_back(v);
-            }
           const auto &[a, b, c] = triangles[t];
-          pressure[t] =
-            normal_pressure(vertices[a], vertices[b], vertices[c], triangle_forces[t], t);
+          pressure[t]           = normal_pressure(vertices[a], vertices[b], vertices[c], triangle_forces[t], t);
         }
-      auto data = Pointer<vtkPolyData>::New();
-      data->SetPoints(make_points(vertices));
-      data->SetPolys(make_cells(corners, 3));
       data->GetCellData()->AddArray(make_vector_array("force", triangle_forces));
       data->GetCellData()->AddArray(make_scalar_array<vtkDoubleArray>("pressure", pressure));
       return data;
@@ -282,5 +296,23 @@ namespace floe::dem
     const std::filesystem::path path = next_frame_path(time, Content::mesh);
     write_polydata(mesh_polydata(vertices, triangles, triangle_forces), path);
     add_frame(time, path);
+  }
+
+  void
+  write_mesh_fields(const std::filesystem::path &path, const std::vector<Vec3> &vertices,
+                    const std::vector<std::array<std::uint32_t, 3>> &triangles, const MeshCellFields &fields)
+  {
+    auto data = mesh_geometry(vertices, triangles);
+    for (const auto &[name, values] : fields.scalars)
+      {
+        require_one_per_triangle(values, "values of '" + name + "'", triangles.size());
+        data->GetCellData()->AddArray(make_scalar_array<vtkDoubleArray>(name.c_str(), values));
+      }
+    for (const auto &[name, values] : fields.vectors)
+      {
+        require_one_per_triangle(values, "values of '" + name + "'", triangles.size());
+        data->GetCellData()->AddArray(make_vector_array(name.c_str(), values));
+      }
+    write_polydata(data, path);
   }
 } // namespace floe::dem

@@ -94,4 +94,16 @@ namespace floe::dem
     /// (time [s], path relative to the .pvd) of every frame written.
     std::vector<std::pair<double, std::string>> frames_;
   };
+
+  /// Named cell fields of a triangle mesh, one value (or vector) per triangle each.
+  struct MeshCellFields
+  {
+    std::vector<std::pair<std::string, std::vector<double>>> scalars;
+    std::vector<std::pair<std::string, std::vector<Vec3>>>   vectors;
+  };
+
+  /// One triangle mesh with @p fields in one .vtp file @p path (a map, not a time series: the
+  /// analysis's pressure map). Throws std::invalid_argument for sizes or indices that do not match.
+  void write_mesh_fields(const std::filesystem::path &path, const std::vector<Vec3> &vertices,
+                         const std::vector<std::array<std::uint32_t, 3>> &triangles, const MeshCellFields &fields);
 } // namespace floe::dem

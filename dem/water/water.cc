@@ -98,4 +98,33 @@ namespace floe::dem
         particles.torque[i] -= torque_factor * spin;
       }
   }
+
+  double
+  floating_shift(const ParticleStore &particles, const WaterParameters &water)
+  {
+    double mass = 0.0, z_low = HUGE_VAL, z_high = -HUGE_VAL;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      {
+        mass += particles.mass[i];
+        z_low  = std::min(z_low, particles.position[i].z() - particles.radius[i]);
+        z_high = std::max(z_high, particles.position[i].z() + particles.radius[i]);
+      }
+    // buoyancy over weight minus one, rising with the depth of the surface above the bottom
+    const auto surplus = [&](const double shift) {
+      double volume = 0.0;
+      for (std::size_t i = 0; i < particles.size(); ++i)
+        volume += submerged_volume(particles.radius[i], particles.position[i].z() + shift, water.surface_level);
+      return water.density * volume / mass - 1.0;
+    };
+    // shift = surface - z_high: all under water; surface - z_low: all above
+    double deep = water.surface_level - z_high, dry = water.surface_level - z_low;
+    if (particles.size() == 0 || surplus(deep) < 0.0)
+      throw InputError("the ice is denser than the water and cannot float (Ice/density, Water/density)");
+    while (dry - deep > 1.0e-9)
+      {
+        const double middle = 0.5 * (deep + dry);
+        (surplus(middle) > 0.0 ? deep : dry) = middle;
+      }
+    return 0.5 * (deep + dry);
+  }
 } // namespace floe::dem

@@ -56,4 +56,13 @@ namespace floe::dem
   ///   torque    T   = -C_r rho_w R^5 (V / (4/3 pi R^3)) |w| w
   /// Parameters must have passed WaterParameters::check().
   void add_water_forces(ParticleStore &particles, const WaterParameters &water);
+
+  /// The height [m] by which to raise (negative: lower) the particles, as one rigid body, so that
+  /// they float in equilibrium in @p water: the summed buoyancy of their submerged caps equals
+  /// their weight (oracles.md, "A bonded sheet floats ..."). For a sheet of spheres this is not
+  /// the draft rho_i / rho_w h of a solid slab of the same thickness, since the spheres fill only
+  /// part of it (two HCP layers of 12.3 mm: 18.8 mm, not 20.1 mm). Found by bisection on the
+  /// monotone buoyancy curve to a nanometre. Throws InputError when the particles, fully
+  /// submerged, are too heavy to float.
+  double floating_shift(const ParticleStore &particles, const WaterParameters &water);
 } // namespace floe::dem

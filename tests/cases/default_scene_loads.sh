@@ -12,8 +12,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$floe" run "$scene" --set "Run/progress interval=1000" -o "$work/run" > "$work/log" || { cat "$work/log"; exit 1; }
 summary="$work/run/summary.json"
-fx_max=$(jq '.forces.Fx.max' "$summary")
-fz_mean=$(jq '.forces.Fz.mean' "$summary")
+fx_max=$(jq ".forces.Fx.max.value" "$summary")
+fz_mean=$(jq ".forces.Fz.mean.value" "$summary")
 broken=$(jq '.bonds_broken' "$summary")
 lost=$(jq '.lost_particles' "$summary")
 echo "peak Fx $fx_max N (Croasdale: 45-60 N), mean Fz $fz_mean N, bonds broken $broken, lost $lost"

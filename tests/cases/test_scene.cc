@@ -7,11 +7,15 @@
 #include "cases/scene.h"
 #include "dem/input_error.h"
 #include "dem/lattice.h"
+#include "dem/water/water.h"
 #include "structure/parameter_error.h"
 
 #include <gtest/gtest.h>
 
+#include <deal.II/base/timer.h>
+
 #include <cstdlib>
+#include <iostream>
 #include <fstream>
 #include <string>
 #include <variant>
@@ -178,9 +182,22 @@ TEST(IceSheet, FrontStandsTheGapOffTheWaterlineAndFloatsAtItsDraft)
   const double nominal_front = -0.5 * cone.waterline_diameter - scene.ice.initial_gap;
   EXPECT_LE(front, nominal_front + 1e-12);
   EXPECT_GT(front, nominal_front - scene.ice.particle_diameter);
-  // Archimedes: a sheet of density rho_i floats with rho_i / rho_w of its thickness under water.
+  // Archimedes for the packing: the spheres' summed buoyancy is the sheet's weight (to the
+  // bisection's nanometre of draft: a relative 1e-9 / 18.8 mm, and 1e-6 bounds it), so the sheet
+  // starts with no heave. A solid slab's draft rho_i / rho_w h would be 6 % too deep: two layers
+  // of 12.3 mm float 18.8 mm deep, not 20.1 mm.
+  double weight = 0.0, buoyancy = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      weight += p.mass[i] * 9.81;
+      buoyancy += scene.water.model.density * 9.81 *
+                  dem::submerged_volume(p.radius[i], p.position[i].z(), scene.water.model.surface_level);
+    }
+  EXPECT_NEAR(buoyancy / weight, 1.0, 1e-6);
   const double thickness = dem::hcp_sheet_thickness(scene.ice.particle_diameter, scene.ice.n_layers);
-  EXPECT_NEAR(bottom, -scene.ice.material.density / scene.water.model.density * thickness, 1e-12);
+  const double slab_draft = scene.ice.material.density / scene.water.model.density * thickness;
+  EXPECT_NEAR(-bottom, 0.0188, 0.0001);
+  EXPECT_NEAR(slab_draft, 0.0201, 0.0001);
   // Centred across the drift, within one particle of the width asked for.
   EXPECT_NEAR(y_min + y_max, 0.0, scene.ice.particle_diameter);
   EXPECT_LE(y_max - y_min, scene.ice.width + 1e-12);
@@ -191,6 +208,39 @@ TEST(IceSheet, FrontStandsTheGapOffTheWaterlineAndFloatsAtItsDraft)
   const dem::SystemParameters system = cases::ice_system_parameters(scene.run, scene.ice, cone);
   for (std::size_t i = 0; i < p.size(); ++i)
     EXPECT_TRUE(system.domain->contains(p.position[i]));
+}
+
+TEST(IceSheet, AWaterCurrentOfTheDriftLeavesTheIntactSheetWithoutDrag)
+{
+  // At t = 0 the sheet is unstressed and off the cone, so its particles' force along the drift is
+  // the water's drag alone. With the current of the default (the drift) it is zero; in still
+  // water it is the form drag of every submerged cap, -1/2 rho_w C_d A_sub v^2 each.
+  const std::vector<std::string> sheet{"Ice/width=0.1", "Ice/length=0.1", "Ice/drift speed=0.2"};
+  const cases::Scene moving = read(sheet);
+  EXPECT_EQ(moving.water.model.current_velocity, dem::Vec3(0.2, 0.0, 0.0));
+  std::vector<std::string> still_water = sheet;
+  still_water.push_back("Water/current velocity=0");
+  const cases::Scene still = read(still_water);
+  EXPECT_EQ(still.water.model.current_velocity, dem::Vec3::Zero());
+  EXPECT_THROW(read({"Water/current velocity=fast"}), dem::InputError);
+
+  const auto drag_along_drift = [](const cases::Scene &scene) {
+    dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+    const cases::Simulation   simulation = scene.build(timer);
+    const dem::ParticleStore &p          = simulation.system->particles();
+    double                    drag = 0.0, expected = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      {
+        drag += p.force[i].x();
+        const double area = dem::submerged_projected_area(p.radius[i], p.position[i].z(), 0.0);
+        expected -= 0.5 * scene.water.model.density * scene.water.model.drag_coefficient * area * 0.2 * 0.2;
+      }
+    return std::make_pair(drag, expected);
+  };
+  EXPECT_NEAR(drag_along_drift(moving).first, 0.0, 1e-12);
+  const auto [drag, expected] = drag_along_drift(still);
+  EXPECT_LT(drag, 0.0);
+  EXPECT_NEAR(drag, expected, 1e-9 * std::abs(expected));
 }
 
 TEST(SampleTimes, EveryPeriodFromTheFirstWithoutDrift)
