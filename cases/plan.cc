@@ -1,5 +1,7 @@
 #include "cases/plan.h"
 
+#include "cases/monitors/load_analysis.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -26,6 +28,28 @@ namespace floe::cases
         }
       std::printf("\n");
     }
+
+    /// When the load analysis's window opens, and a warning when the run ends before it does.
+    void
+    print_analysis(const Scene &scene)
+    {
+      double start = scene.analysis.start_time;
+      if (start >= 0.0)
+        std::printf("analysis window: from t = %.4g s", start);
+      else
+        {
+          const double settling = settling_time(scene.analysis, scene.structure.model.cone, scene.ice.drift_speed);
+          const double contact  = scene.ice.drift_speed > 0.0 ? scene.ice.initial_gap / scene.ice.drift_speed : 0.0;
+          start                 = contact + settling;
+          std::printf("analysis window: from the first contact (t = %.3g s or a little later: the initial gap over "
+                      "the drift speed) plus %.3g s of settling",
+                      contact, settling);
+        }
+      std::printf(" to the end, %.4g s\n", scene.run.end_time);
+      if (start >= scene.run.end_time)
+        std::printf("warning: the run ends before its analysis window opens; lengthen Run/end time or shorten "
+                    "Analysis/settling time (or set Analysis/start time)\n");
+    }
   } // namespace
 
   void
@@ -43,6 +67,7 @@ namespace floe::cases
                 system.time_step(), l.rayleigh, l.contact_time_name.c_str(), l.contact, l.bond, l.bound,
                 l.binding.c_str());
     print_structure(simulation);
+    print_analysis(scene);
     std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB; about %.0f s at %.3g "
                 "particle-steps/s per core\n",
                 steps, scene.run.end_time, steps * n, system.memory_bytes() / 1e6,

@@ -16,14 +16,15 @@ namespace floe::cases::analysis
 
   namespace
   {
-    /// Equal bins of about @p width covering [lower, upper].
+    /// Bins of @p width covering [lower, upper], their edges on multiples of the width (so that
+    /// one lies at the waterline, z = 0, and one at 0 degrees).
     Bins
     bins_over(const double lower, const double upper, const double width)
     {
       Bins b;
-      b.n     = std::max(1, static_cast<int>(std::ceil((upper - lower) / width - 1e-9)));
-      b.lower = lower;
-      b.upper = lower + std::max(b.n * width, upper - lower);
+      b.lower = std::floor(lower / width + 1e-9) * width;
+      b.n     = std::max(1, static_cast<int>(std::ceil((upper - b.lower) / width - 1e-9)));
+      b.upper = b.lower + b.n * width;
       return b;
     }
 

@@ -61,15 +61,16 @@ namespace floe::cases
       if (!out.flush())
         throw std::runtime_error("cannot write '" + path.string() + "'");
     }
-
-    /// The settling time of the header: the cone's submerged face over the drift speed [s].
-    double
-    default_settling_time(const structure::ConeGeometry &cone, const double drift_speed)
-    {
-      const double face = cone.neck_depth / std::sin(cone.cone_angle_degrees * M_PI / 180.0);
-      return drift_speed > 0.0 ? face / drift_speed : 0.0;
-    }
   } // namespace
+
+  double
+  settling_time(const AnalysisParameters &parameters, const structure::ConeGeometry &cone, const double drift_speed)
+  {
+    if (parameters.settling_time >= 0.0)
+      return parameters.settling_time;
+    const double face = cone.neck_depth / std::sin(cone.cone_angle_degrees * M_PI / 180.0);
+    return drift_speed > 0.0 ? face / drift_speed : 0.0;
+  }
 
   LoadAnalysis::LoadAnalysis(const Simulation &simulation, const AnalysisParameters &parameters,
                              const structure::ConeGeometry &cone, const double drift_speed, const double friction,
@@ -77,9 +78,9 @@ namespace floe::cases
     : simulation_(simulation)
     , parameters_(parameters)
     , cone_(cone)
+    , drift_speed_(drift_speed)
     , friction_(friction)
-    , settling_time_(parameters.settling_time >= 0.0 ? parameters.settling_time
-                                                     : default_settling_time(cone, drift_speed))
+    , settling_time_(settling_time(parameters, cone, drift_speed))
     , folder_(std::move(folder))
     , rest_vertices_(simulation.wall().vertices())
     , profiles_(rest_vertices_, simulation.wall().triangles(),
@@ -130,7 +131,8 @@ namespace floe::cases
   ordered_json
   LoadAnalysis::window() const
   {
-    return {{"first_contact_s", first_contact_ >= 0.0 ? ordered_json(first_contact_) : ordered_json()},
+    return {{"drift_speed_m_per_s", drift_speed_},
+            {"first_contact_s", first_contact_ >= 0.0 ? ordered_json(first_contact_) : ordered_json()},
             {"settling_s", settling_time_},
             {"start_s", start_ >= 0.0 ? ordered_json(start_) : ordered_json()},
             {"end_s", simulation_.system->time()},
@@ -224,8 +226,16 @@ namespace floe::cases
     const dem::TriangleMeshWall &wall = simulation_.wall();
     dem::write_mesh_fields(folder_ / "pressure_map.vtp", rest_vertices_, wall.triangles(),
                            {{{"pressure_mean_Pa", mean_pressure}, {"pressure_max_Pa", profiles_.pressure_max()}}, {}});
-    return {{"depth", "profile_depth.csv"}, {"polar", "profile_polar.csv"}, {"pressure_map", "pressure_map.vtp"},
-            {"steps", profiles_.n_steps()}};
+    return {{"depth", "profile_depth.csv"},
+            {"polar", "profile_polar.csv"},
+            {"pressure_map", "pressure_map.vtp"},
+            {"steps", profiles_.n_steps()},
+            {"depth_bin_height_m", parameters_.depth_bin_height},
+            {"sector_width_deg", parameters_.sector_width},
+            {"axis_m", {cone_.centre.x(), cone_.centre.y()}},
+            {"waterline_diameter_m", cone_.waterline_diameter},
+            {"neck_depth_m", cone_.neck_depth},
+            {"cone_angle_deg", cone_.cone_angle_degrees}};
   }
 
   void

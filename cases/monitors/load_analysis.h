@@ -34,6 +34,11 @@
 
 namespace floe::cases
 {
+  /// The settling time [s] of @p parameters: theirs, or (auto) the cone's submerged face
+  /// length neck_depth / sin(angle) over the drift speed [m/s] (see above).
+  double settling_time(const AnalysisParameters &parameters, const structure::ConeGeometry &cone,
+                       double drift_speed);
+
   class LoadAnalysis : public Monitor
   {
   public:
@@ -63,6 +68,7 @@ namespace floe::cases
     const Simulation     &simulation_;
     AnalysisParameters    parameters_;
     structure::ConeGeometry cone_;
+    double                drift_speed_; ///< [m/s]
     double                friction_;
     double                settling_time_; ///< [s]
     std::filesystem::path folder_;

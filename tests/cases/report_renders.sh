@@ -3,17 +3,18 @@
 # a spectrum) exist and are not empty, and the Fx mean that report.md prints is summary.json's to
 # the printed digits (%.4g, the report's format); a run that ended before its analysis window
 # must say that it has no statistics.
-#   report_renders.sh FLOE RUN_FOLDER_OR_SCENE
-# A scene file is run first (into a temporary folder); a run folder is copied, so that the test
-# leaves it as it was.
+#   report_renders.sh FLOE RUN_FOLDER_OR_SCENE [--set section/key=value ...]
+# A scene file is run first (into a temporary folder, with the overrides); a run folder is
+# copied, so that the test leaves it as it was.
 set -uo pipefail
 floe=$1
 source=$2
+shift 2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 run="$work/run"
 if [ -f "$source" ]; then
-  "$floe" run "$source" --set "Run/progress interval=1000" -o "$run" > "$work/log" || { cat "$work/log"; exit 1; }
+  "$floe" run "$source" --set "Run/progress interval=1000" "$@" -o "$run" > "$work/log" || { cat "$work/log"; exit 1; }
 else
   cp -r "$source" "$run" || exit 1
 fi

@@ -1,6 +1,7 @@
 #!/bin/bash
 # A run killed (SIGTERM) and restarted from its checkpoint ends as the uninterrupted run: the same
-# force and response time series, byte for byte, every row once, and the same summary counts.
+# force and response time series, byte for byte, every row once, the same load analysis (its
+# statistics, spectra, breaking events and profiles) and the same summary counts.
 # The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
 # 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
 # structure's state and the coupling window (MODE elastic); or on the rigid cone moving with a
@@ -13,14 +14,16 @@ mode=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "Run/threads=1"
-          --set "Ice/width=0.3" --set "Ice/length=0.2" --set "Run/progress interval=1000")
+          --set "Ice/width=0.3" --set "Ice/length=0.2" --set "Run/progress interval=1000"
+          --set "Analysis/settling time=0.002")
+analysis=(spectrum.csv breaking_events.csv profile_depth.csv profile_polar.csv)
 if [ "$mode" == elastic ]; then
   settings+=(--set "Structure/mode=elastic" --set "Coupling/steps per exchange=3")
-  files=(forces.csv response.csv)
+  files=(forces.csv response.csv "${analysis[@]}")
 else
   # The rigid run is fast: long enough that the kill after its first checkpoint comes mid-run.
   settings+=(--set "Structure/rigid velocity=-0.05, 0, 0" --set "Run/end time=0.2")
-  files=(forces.csv)
+  files=(forces.csv "${analysis[@]}")
 fi
 
 "$floe" run "$scene" "${settings[@]}" -o "$work/whole" > /dev/null || { echo "the uninterrupted run failed"; exit 1; }
@@ -53,6 +56,11 @@ for key in particles bonds_broken steps lost_particles; do
   a=$(jq ".$key" "$work/whole/summary.json"); b=$(jq ".$key" "$work/killed/summary.json")
   [ "$a" == "$b" ] || { echo "summary $key: $a vs $b"; failed=1; }
 done
+for key in forces analysis; do
+  a=$(jq -c ".$key" "$work/whole/summary.json"); b=$(jq -c ".$key" "$work/killed/summary.json")
+  [ "$a" == "$b" ] || { echo "summary $key differs: $a vs $b"; failed=1; }
+done
+jq -e '.forces.Fx.steps > 0' "$work/whole/summary.json" > /dev/null || { echo "the analysis window never opened"; failed=1; }
 # The wall time of the restarted run's phases adds up to no more than its whole wall time.
 jq -e '(.time_split_s | add) <= .wall_seconds + 0.5' "$work/killed/summary.json" > /dev/null ||
   { echo "the restarted run's phases exceed its wall time: $(jq -c '[.time_split_s, .wall_seconds]' "$work/killed/summary.json")"; failed=1; }
