@@ -1,7 +1,7 @@
 #pragma once
-// What the run loop samples after every step: the force and response series, the VTK frames,
-// the checkpoints, the progress lines, the particle-through-the-cone check, and (from the next
-// issues) the analysis. Each is a small class behind this one interface, in this call order:
+// What the run loop samples after every step: the force and response series, the load
+// analysis, the VTK frames, the checkpoints, the progress lines, the particle-through-the-cone
+// check. Each is a small class behind this one interface, in this call order:
 //   start()                    once, at t = 0 of a new run (not after a restart)
 //   sample()                   after every DEM step; it acts when its own interval says so
 //   archive_state(archive)     with every checkpoint: writes, or reads on a restart (after
