@@ -33,7 +33,7 @@ namespace floe::cases::analysis
           continue;
         const double prominence = load[i] - std::max(base(load, i, -1), base(load, i, +1));
         if (prominence >= min_prominence)
-          events.times.push_back(times[i]), events.loads.push_back(load[i]);
+          events.indices.push_back(i), events.times.push_back(times[i]), events.loads.push_back(load[i]);
       }
     std::vector<double> intervals;
     for (std::size_t k = 1; k < events.times.size(); ++k)

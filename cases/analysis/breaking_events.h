@@ -13,6 +13,7 @@ namespace floe::cases::analysis
 {
   struct BreakingEvents
   {
+    std::vector<std::size_t> indices; ///< of the peaks in the series
     std::vector<double> times; ///< [s]
     std::vector<double> loads; ///< the peak loads [N]
     /// The mean time between consecutive events [s], with the standard error of that mean; 0

@@ -1,6 +1,5 @@
 #include "cases/monitors/load_analysis.h"
 
-#include "cases/analysis/breaking_events.h"
 #include "cases/analysis/spectrum.h"
 #include "dem/output/vtk_writer.h"
 
@@ -172,8 +171,13 @@ namespace floe::cases
     for (std::size_t i = 0; i < fx.size(); ++i)
       times.push_back(start_ + (i + 0.5) * parameters_.bin_interval);
     const double                   prominence = parameters_.peak_prominence * fx_standard_deviation;
-    const analysis::BreakingEvents events     = analysis::find_breaking_events(times, fx, prominence);
-    write_csv(folder_ / "breaking_events.csv", "t_s,Fx_N", {events.times, events.loads});
+    events_                                   = analysis::find_breaking_events(times, fx, prominence);
+    const analysis::BreakingEvents &events    = events_;
+    const std::vector<double>       fz        = bin_means(2);
+    std::vector<double>             fz_at_events;
+    for (const std::size_t i : events.indices)
+      fz_at_events.push_back(fz[i]);
+    write_csv(folder_ / "breaking_events.csv", "t_s,Fx_N,Fz_N", {events.times, events.loads, fz_at_events});
     ordered_json j = {{"file", "breaking_events.csv"}, {"prominence_N", prominence}, {"count", events.times.size()}};
     if (events.times.size() < 2)
       return j;
@@ -187,14 +191,19 @@ namespace floe::cases
   LoadAnalysis::horizontal_to_vertical(const analysis::SeriesStatistics &fx,
                                        const analysis::SeriesStatistics &fz) const
   {
-    // the slope of Fx against Fz through the origin, over the bins
+    // the slope of Fx against Fz through the origin, over the bins; and Fx / Fz at the peaks
     const std::vector<double> x = bin_means(0), z = bin_means(2);
     double                    xz = 0.0, zz = 0.0;
     for (std::size_t i = 0; i < x.size(); ++i)
       xz += x[i] * z[i], zz += z[i] * z[i];
+    std::vector<double> at_peaks;
+    for (const std::size_t i : events_.indices)
+      if (z[i] > 0.0)
+        at_peaks.push_back(x[i] / z[i]);
     return {{"of_means", to_json(ratio(fx.mean, fz.mean))},
             {"of_maxima", to_json(ratio(fx.max, fz.max))},
             {"slope", zz > 0.0 ? ordered_json(xz / zz) : ordered_json()},
+            {"at_breaking_events", at_peaks.empty() ? ordered_json() : to_json(analysis::mean_and_error(at_peaks))},
             {"iso_19906_mu_0.1", iso_ratio(cone_.cone_angle_degrees, 0.1)},
             {"iso_19906_scene_mu", iso_ratio(cone_.cone_angle_degrees, friction_)},
             {"scene_mu", friction_}};

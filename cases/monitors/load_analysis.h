@@ -21,6 +21,7 @@
 // spectrum.csv, breaking_events.csv, profile_depth.csv, profile_polar.csv and pressure_map.vtp
 // (the surface at rest with the mean and maximum pressure per triangle), and the summary's
 // "forces" and "analysis".
+#include "cases/analysis/breaking_events.h"
 #include "cases/analysis/load_profiles.h"
 #include "cases/analysis/load_statistics.h"
 #include "cases/monitor.h"
@@ -60,6 +61,7 @@ namespace floe::cases
     std::vector<double> bin_means(int k) const;
     nlohmann::ordered_json window() const;
     nlohmann::ordered_json spectra();
+    /// Finds the breaking events (into events_) and writes them.
     nlohmann::ordered_json breaking_events(double fx_standard_deviation);
     nlohmann::ordered_json horizontal_to_vertical(const analysis::SeriesStatistics &fx,
                                                   const analysis::SeriesStatistics &fz) const;
@@ -78,5 +80,6 @@ namespace floe::cases
     double                     first_contact_ = -1.0; ///< [s]; < 0: none yet
     double                     start_         = -1.0; ///< of the window [s]; < 0: not known yet
     std::vector<ComponentSums> bins_;
+    analysis::BreakingEvents   events_; ///< at the end, from breaking_events()
   };
 } // namespace floe::cases

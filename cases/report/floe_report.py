@@ -503,7 +503,9 @@ def ratio_section(run):
         return head + "Not computed: the analysis window never opened."
     ours = (("the ratio of the means", "of the means, Fx / Fz", hv.get("of_means")),
             ("the ratio of the maxima", "of the maxima, Fx / Fz", hv.get("of_maxima")),
-            ("the slope", "slope of Fx against Fz (through 0, over the bins)", hv.get("slope")))
+            ("the slope", "slope of Fx against Fz (through 0, over the bins)", hv.get("slope")),
+            ("the mean ratio at the breaking events", "Fx / Fz at the breaking events (mean)",
+             hv.get("at_breaking_events")))
     rows = [(label, estimate(v) if isinstance(v, dict) else number(v)) for _, label, v in ours]
     rows += [("study", number(STUDY_HORIZONTAL_TO_VERTICAL)),
              ("ISO 19906, mu = 0.1", number(hv.get("iso_19906_mu_0.1"))),
