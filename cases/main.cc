@@ -5,6 +5,7 @@
 //   floe run   --restart DIR [--set "Run/end time=T"]
 //   floe check SCENE.prm [--set section/key=value ...]
 //   floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T] [--set ...] [-o DIR]
+//   floe report DIR [DIR ...] [-o DIR]
 // A scene's top-level entry `scene` says its kind: cone (the default) or four-point bending
 // (cases/bending/bending_command.h).
 //
@@ -15,6 +16,7 @@
 #include "cases/bending/bending_command.h"
 #include "cases/command_line.h"
 #include "cases/parameters/scene_kind.h"
+#include "cases/report.h"
 #include "cases/run.h"
 #include "dem/input_error.h"
 #include "structure/parameter_error.h"
@@ -53,6 +55,8 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1); // Trilinos, for the structure
   try
     {
+      if (argc >= 2 && std::string(argv[1]) == "report")
+        return cases::write_reports(argc - 2, argv + 2);
       return check_or_run(cases::parse_command_line(argc, argv));
     }
   catch (const std::exception &e)

@@ -1,41 +1,33 @@
 #include "cases/bending/plot.h"
 
-#include <cstdio>
-#include <cstdlib>
-#include <string>
+#include "cases/program.h"
 
-// FLOE_PYTHON3 (the interpreter, "" when none was found) and FLOE_PLOT_BENDING_SCRIPT come from
-// cases/CMakeLists.txt, for this file only.
+#include <cstdio>
+#include <stdexcept>
+
+// FLOE_PYTHON and FLOE_PLOT_BENDING_SCRIPT come from cases/CMakeLists.txt.
 namespace floe::cases::bending
 {
   namespace
   {
-    /// @p text in single quotes for the shell, its own single quotes escaped.
-    std::string
-    quoted(const std::string &text)
-    {
-      std::string q = "'";
-      for (const char c : text)
-        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      return q + "'";
-    }
+    /// plot_bending.py's exit status without matplotlib.
+    constexpr int no_matplotlib = 3;
   } // namespace
 
   bool
   plot_bending(const std::filesystem::path &folder)
   {
-    const std::string python = FLOE_PYTHON3;
-    if (python.empty())
+    int status = 1;
+    try
       {
-        std::fprintf(stderr, "floe: no bending.png: no python3 was found when floe was built\n");
-        return false;
+        status = run_program({FLOE_PYTHON, FLOE_PLOT_BENDING_SCRIPT, folder.string()});
       }
-    const std::string command = quoted(python) + " " + quoted(FLOE_PLOT_BENDING_SCRIPT) + " " + quoted(folder.string());
-    const int status = std::system(command.c_str());
-    if (status == 0)
-      return true;
-    std::fprintf(stderr, "floe: no bending.png: %s could not draw it (python3 with matplotlib needed)\n",
-                 FLOE_PLOT_BENDING_SCRIPT);
-    return false;
+    catch (const std::runtime_error &)
+      {}
+    // Without matplotlib the script has said so in its one line.
+    if (status != 0 && status != no_matplotlib)
+      std::fprintf(stderr, "floe: no bending.png: %s could not draw it with %s (python3 with matplotlib needed)\n",
+                   FLOE_PLOT_BENDING_SCRIPT, FLOE_PYTHON);
+    return status == 0;
   }
 } // namespace floe::cases::bending

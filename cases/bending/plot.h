@@ -1,7 +1,8 @@
 #pragma once
-// bending.png of a bending run's folder, drawn by plot_bending.py (python3 with matplotlib, the
-// interpreter found when the build was configured). Without them the run says so in one line and
-// goes on: the plot is a view of bending.csv and summary.json, not a result of its own.
+// bending.png of a bending run's folder, drawn by plot_bending.py with the python3 found when the
+// build was configured (FLOE_PYTHON, Debian's first, as floe report's). Without matplotlib the run
+// says so in one line and goes on: the plot is a view of bending.csv and summary.json, not a
+// result of its own.
 #include <filesystem>
 
 namespace floe::cases::bending

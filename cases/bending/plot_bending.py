@@ -24,7 +24,7 @@ def main(folder):
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
-        print("plot_bending.py: matplotlib is not installed", file=sys.stderr)
+        print("plot_bending.py: no bending.png: matplotlib is not installed for", sys.executable, file=sys.stderr)
         return 3
     curve = read_curve(folder / "bending.csv")
     summary = json.loads((folder / "summary.json").read_text())

@@ -119,14 +119,18 @@ namespace floe::cases
     WaterParameters::declare(prm);
     StructureParameters::declare(prm);
     CouplingTopic::declare(prm);
+    AnalysisParameters::declare(prm);
     read_scene_file(prm, file, overrides);
     require_scene_kind(prm, SceneKind::cone);
     Scene scene;
     scene.run.parse(prm);
     scene.ice.parse(prm);
     scene.water.parse(prm);
+    if (scene.water.current_follows_drift)
+      scene.water.model.current_velocity = dem::Vec3(scene.ice.drift_speed, 0.0, 0.0);
     scene.structure.parse(prm);
     CouplingTopic::parse(prm, scene.coupling);
+    scene.analysis.parse(prm);
     return scene;
   }
 } // namespace floe::cases
