@@ -1,5 +1,6 @@
 #include "cases/run.h"
 
+#include "cases/monitors/crack_series.h"
 #include "cases/monitors/force_series.h"
 #include "cases/monitors/load_analysis.h"
 #include "cases/monitors/penetration_check.h"
@@ -120,6 +121,7 @@ namespace floe::cases
     monitors_.push_back(std::make_unique<ForceSeries>(simulation_, cone, folder, run.force_interval));
     monitors_.push_back(std::make_unique<LoadAnalysis>(simulation_, scene_.analysis, cone, scene_.ice.drift_speed,
                                                        scene_.structure.interaction.friction, folder));
+    monitors_.push_back(std::make_unique<CrackSeries>(simulation_, folder, run.force_interval, run.frame_interval));
     if (simulation_.structure)
       monitors_.push_back(std::make_unique<PenetrationCheck>(simulation_, cone, run.force_interval));
     if (simulation_.flexible_structure())

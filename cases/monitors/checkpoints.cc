@@ -9,8 +9,8 @@ namespace floe::cases
   namespace
   {
     /// Bumped whenever what the run section holds changes (1: the monitors' states, floe 0.3;
-    /// 2: the load analysis's).
-    constexpr std::uint32_t run_section_layout = 2;
+    /// 2: the load analysis's; 3: the crack series).
+    constexpr std::uint32_t run_section_layout = 3;
   } // namespace
 
   Checkpoints::Checkpoints(Simulation &simulation, const std::filesystem::path &folder, const double interval,

@@ -6,24 +6,20 @@
 
 namespace floe::cases
 {
-  namespace
+  void
+  archive_frames(dem::StateArchive &archive, std::vector<std::pair<double, std::string>> &frames)
   {
-    /// A frame list (time, file) through the archive.
-    void
-    archive_frames(dem::StateArchive &archive, std::vector<std::pair<double, std::string>> &frames)
-    {
-      std::vector<double> times;
-      for (const auto &frame : frames)
-        times.push_back(frame.first);
-      archive(times);
-      frames.resize(times.size());
-      for (std::size_t k = 0; k < frames.size(); ++k)
-        {
-          frames[k].first = times[k];
-          archive(frames[k].second);
-        }
-    }
-  } // namespace
+    std::vector<double> times;
+    for (const auto &frame : frames)
+      times.push_back(frame.first);
+    archive(times);
+    frames.resize(times.size());
+    for (std::size_t k = 0; k < frames.size(); ++k)
+      {
+        frames[k].first = times[k];
+        archive(frames[k].second);
+      }
+  }
 
   VtkFrames::VtkFrames(const Simulation &simulation, const std::filesystem::path &folder, const double interval)
     : simulation_(simulation)

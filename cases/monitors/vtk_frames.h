@@ -15,6 +15,9 @@
 
 namespace floe::cases
 {
+  /// A VTK series' frame list, (time [s], file) per frame, through a checkpoint's archive.
+  void archive_frames(dem::StateArchive &archive, std::vector<std::pair<double, std::string>> &frames);
+
   class VtkFrames : public Monitor
   {
   public:

@@ -12,10 +12,17 @@ namespace floe::dem
 {
   namespace
   {
+    /// A column name or a word cell: non-empty, no comma, quote or line break.
+    bool
+    is_plain_word(const std::string &text)
+    {
+      return !text.empty() && text.find_first_of(",\"\r\n") == std::string::npos;
+    }
+
     void
     check_column_name(const std::string &path, const std::string &name)
     {
-      if (name.empty() || name.find_first_of(",\"\r\n") != std::string::npos)
+      if (!is_plain_word(name))
         throw InputError("time series '" + path + "': column name '" + name +
                          "' must be non-empty and hold no comma, quote or line break");
     }
@@ -90,17 +97,45 @@ namespace floe::dem
   }
 
   void
-  TimeSeriesWriter::write_row(const std::vector<double> &values)
+  TimeSeriesWriter::check_row_size(const std::size_t n_cells) const
   {
-    if (values.size() != n_columns_)
+    if (n_cells != n_columns_)
       throw std::invalid_argument("time series '" + path_ + "': a row of " +
-                                  std::to_string(values.size()) + " values for " +
+                                  std::to_string(n_cells) + " values for " +
                                   std::to_string(n_columns_) + " columns");
-    for (std::size_t k = 0; k < n_columns_; ++k)
-      file_ << (k == 0 ? "" : ",") << values[k];
+  }
+
+  void
+  TimeSeriesWriter::end_row()
+  {
     file_ << '\n';
     if (++n_rows_ % flush_interval_ == 0)
       flush();
+  }
+
+  void
+  TimeSeriesWriter::write_row(const std::vector<double> &values)
+  {
+    check_row_size(values.size());
+    for (std::size_t k = 0; k < n_columns_; ++k)
+      file_ << (k == 0 ? "" : ",") << values[k];
+    end_row();
+  }
+
+  void
+  TimeSeriesWriter::write_cells(const std::vector<Cell> &cells)
+  {
+    check_row_size(cells.size());
+    for (const Cell &cell : cells)
+      if (const std::string *word = std::get_if<std::string>(&cell); word && !is_plain_word(*word))
+        throw std::invalid_argument("time series '" + path_ + "': the word '" + *word +
+                                    "' must be non-empty and hold no comma, quote or line break");
+    for (std::size_t k = 0; k < n_columns_; ++k)
+      {
+        file_ << (k == 0 ? "" : ",");
+        std::visit([this](const auto &value) { file_ << value; }, cells[k]);
+      }
+    end_row();
   }
 
   void

@@ -88,17 +88,24 @@ namespace floe::dem
       return array;
     }
 
+    /// Points @p positions [m] as vertex cells, one per point.
+    Pointer<vtkPolyData>
+    vertex_polydata(const std::vector<Vec3> &positions)
+    {
+      auto data = Pointer<vtkPolyData>::New();
+      data->SetPoints(make_points(positions));
+      std::vector<vtkIdType> vertices(positions.size());
+      for (std::size_t i = 0; i < vertices.size(); ++i)
+        vertices[i] = static_cast<vtkIdType>(i);
+      data->SetVerts(make_cells(vertices, 1));
+      return data;
+    }
+
     /// The particles as vertices with their point data.
     Pointer<vtkPolyData>
     particle_polydata(const ParticleStore &particles)
     {
-      auto data = Pointer<vtkPolyData>::New();
-      data->SetPoints(make_points(particles.position));
-      std::vector<vtkIdType> vertices(particles.size());
-      for (std::size_t i = 0; i < vertices.size(); ++i)
-        vertices[i] = static_cast<vtkIdType>(i);
-      data->SetVerts(make_cells(vertices, 1));
-
+      auto          data       = vertex_polydata(particles.position);
       vtkPointData *point_data = data->GetPointData();
       point_data->AddArray(make_vector_array("velocity", particles.velocity));
       point_data->AddArray(make_vector_array("angular_velocity", particles.angular_velocity));
@@ -108,6 +115,27 @@ namespace floe::dem
         make_scalar_array<vtkUnsignedShortArray>("n_broken_bonds", particles.n_broken_bonds));
       point_data->AddArray(make_scalar_array<vtkUnsignedCharArray>("material", particles.material));
       point_data->SetActiveScalars("radius");
+      return data;
+    }
+
+    /// The broken bonds as vertices at their centres, with when and how each broke.
+    Pointer<vtkPolyData>
+    crack_polydata(const std::vector<BrokenBond> &cracks)
+    {
+      std::vector<Vec3>          position(cracks.size());
+      std::vector<double>        time(cracks.size());
+      std::vector<unsigned char> mode(cracks.size());
+      for (std::size_t k = 0; k < cracks.size(); ++k)
+        {
+          position[k] = cracks[k].position;
+          time[k]     = cracks[k].time;
+          mode[k]     = static_cast<unsigned char>(cracks[k].mode);
+        }
+      auto          data       = vertex_polydata(position);
+      vtkPointData *point_data = data->GetPointData();
+      point_data->AddArray(make_scalar_array<vtkDoubleArray>("time_s", time));
+      point_data->AddArray(make_scalar_array<vtkUnsignedCharArray>("mode", mode));
+      point_data->SetActiveScalars("time_s");
       return data;
     }
 
@@ -254,7 +282,7 @@ namespace floe::dem
                      time, "s", previous, Bound::closed, HUGE_VAL, Bound::open);
     if (content_ != Content::none && content_ != content)
       throw std::logic_error("VTK series '" + name_ +
-                             "' holds one kind of frame: particles or a mesh, not both");
+                             "' holds one kind of frame: particles, a mesh or cracks");
     content_ = content;
     char file_name[32];
     std::snprintf(file_name, sizeof(file_name), "_%06zu.vtp", frames_.size());
@@ -314,5 +342,13 @@ namespace floe::dem
         data->GetCellData()->AddArray(make_vector_array(name.c_str(), values));
       }
     write_polydata(data, path);
+  }
+
+  void
+  VtkSeriesWriter::write_cracks(const double time, const std::vector<BrokenBond> &cracks)
+  {
+    const std::filesystem::path path = next_frame_path(time, Content::cracks);
+    write_polydata(crack_polydata(cracks), path);
+    add_frame(time, path);
   }
 } // namespace floe::dem

@@ -6,9 +6,10 @@
 // reloads mid-run, always finds a complete collection. Only vtk_writer.cc sees VTK: the DEM and
 // its users include this header without it, and the library floe_dem_vtk is optional.
 //
-// One writer is one series and holds one kind of frame, particles or a triangle mesh:
+// One writer is one series and holds one kind of frame, particles, a triangle mesh or cracks:
 //   VtkSeriesWriter ice(output_folder, "particles");   ice.write_particles(t, particles, bonds);
 //   VtkSeriesWriter cone(output_folder, "cone");       cone.write_mesh(t, vertices, triangles, f);
+//   VtkSeriesWriter cracks(output_folder, "cracks");   cracks.write_cracks(t, broken_bonds);
 #include "dem/bond/parallel_bond.h"
 #include "dem/particles.h"
 #include "dem/vector.h"
@@ -52,6 +53,11 @@ namespace floe::dem
                     const std::vector<std::array<std::uint32_t, 3>> &triangles,
                     const std::vector<Vec3>                         &triangle_forces);
 
+    /// Writes a crack frame at @p time [s]: one vertex cell per broken bond of @p cracks at the
+    /// bond's centre when it broke [m], with point data time_s, when it broke [s], and mode, 1 in
+    /// tension (+ bending), 2 in shear (+ twist), as bond_state of the particle frames.
+    void write_cracks(double time, const std::vector<BrokenBond> &cracks);
+
     /// (time [s], path relative to the .pvd) of every frame written, for a checkpoint.
     const std::vector<std::pair<double, std::string>> &frames() const { return frames_; }
 
@@ -77,7 +83,8 @@ namespace floe::dem
     {
       none,
       particles,
-      mesh
+      mesh,
+      cracks
     };
 
     /// Checks the frame's time and kind, and returns the path of its .vtp file.

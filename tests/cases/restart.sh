@@ -1,6 +1,6 @@
 #!/bin/bash
 # A run killed (SIGTERM) and restarted from its checkpoint ends as the uninterrupted run: the same
-# force and response time series, byte for byte, every row once, the same load analysis (its
+# force, response and crack series, byte for byte, every row once, the same load analysis (its
 # statistics, spectra, breaking events and profiles) and the same summary counts.
 # The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
 # 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
@@ -19,11 +19,11 @@ settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "
 analysis=(spectrum.csv breaking_events.csv profile_depth.csv profile_polar.csv)
 if [ "$mode" == elastic ]; then
   settings+=(--set "Structure/mode=elastic" --set "Coupling/steps per exchange=3")
-  files=(forces.csv response.csv "${analysis[@]}")
+  files=(forces.csv response.csv cracks.csv "${analysis[@]}")
 else
   # The rigid run is fast: long enough that the kill after its first checkpoint comes mid-run.
   settings+=(--set "Structure/rigid velocity=-0.05, 0, 0" --set "Run/end time=0.2")
-  files=(forces.csv "${analysis[@]}")
+  files=(forces.csv cracks.csv "${analysis[@]}")
 fi
 
 "$floe" run "$scene" "${settings[@]}" -o "$work/whole" > /dev/null || { echo "the uninterrupted run failed"; exit 1; }
@@ -52,8 +52,8 @@ for file in "${files[@]}"; do
     failed=1
   fi
 done
-for key in particles bonds_broken steps lost_particles; do
-  a=$(jq ".$key" "$work/whole/summary.json"); b=$(jq ".$key" "$work/killed/summary.json")
+for key in particles bonds_broken steps lost_particles cracks; do
+  a=$(jq -c ".$key" "$work/whole/summary.json"); b=$(jq -c ".$key" "$work/killed/summary.json")
   [ "$a" == "$b" ] || { echo "summary $key: $a vs $b"; failed=1; }
 done
 for key in forces analysis; do
@@ -66,5 +66,6 @@ jq -e '(.time_split_s | add) <= .wall_seconds + 0.5' "$work/killed/summary.json"
   { echo "the restarted run's phases exceed its wall time: $(jq -c '[.time_split_s, .wall_seconds]' "$work/killed/summary.json")"; failed=1; }
 rows=$(($(wc -l < "$work/whole/forces.csv") - 1))
 broken="bonds broken: $(jq .bonds_broken "$work/whole/summary.json")"
-echo "forces.csv: $rows rows identical; $broken"
+cracks=$(($(wc -l < "$work/whole/cracks.csv") - 1))
+echo "forces.csv: $rows rows identical; cracks.csv: $cracks rows identical; $broken"
 exit $failed

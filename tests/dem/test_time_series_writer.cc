@@ -61,6 +61,24 @@ TEST(TimeSeriesWriter, RowsReadBackToTheSameDoubles)
   std::filesystem::remove(path);
 }
 
+TEST(TimeSeriesWriter, CellsMixNumbersAndWords)
+{
+  // A category column (cracks.csv's mode) between numbers printed as write_row() prints them.
+  const std::string path = temporary_path("cells.csv");
+  {
+    TimeSeriesWriter writer(path, {"t_s", "mode", "particle_a"});
+    writer.write_cells({1.0 / 3.0, std::string("shear"), 12345.0});
+    EXPECT_THROW(writer.write_cells({1.0, std::string("a,b"), 2.0}), std::invalid_argument);
+    EXPECT_THROW(writer.write_cells({1.0, std::string(""), 2.0}), std::invalid_argument);
+    EXPECT_THROW(writer.write_cells({1.0, 2.0}), std::invalid_argument);
+    EXPECT_EQ(writer.n_rows(), 1u);
+  }
+  const auto lines = lines_of(path);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[1], "0.33333333333333331,shear,12345");
+  std::filesystem::remove(path);
+}
+
 TEST(TimeSeriesWriter, FlushesEveryIntervalRows)
 {
   // With a flush every 2 rows, a reader sees rows 1-2 after the second call, before any close.

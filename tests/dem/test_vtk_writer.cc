@@ -194,6 +194,29 @@ TEST(VtkSeriesWriter, MeshFrameCarriesForceAndNormalPressure)
     << "a triangle of zero area";
 }
 
+TEST(VtkSeriesWriter, CrackFrameHoldsEveryCrackAsAPointWithTimeAndMode)
+{
+  const TemporaryFolder         folder("cracks");
+  const std::vector<BrokenBond> cracks = {{3, 7, 0.25, Vec3(0.1, 0.2, -0.01), BondState::broken_tension},
+                                          {4, 9, 0.5, Vec3(0.3, -0.2, 0.0), BondState::broken_shear}};
+  VtkSeriesWriter               writer(folder.path(), "cracks");
+  writer.write_cracks(0.0, {});
+  writer.write_cracks(0.5, cracks);
+
+  EXPECT_EQ(read_polydata(folder.path() / "cracks" / "cracks_000000.vtp")->GetNumberOfPoints(), 0);
+  const auto data = read_polydata(folder.path() / "cracks" / "cracks_000001.vtp");
+  ASSERT_EQ(data->GetNumberOfPoints(), 2);
+  EXPECT_EQ(data->GetNumberOfVerts(), 2);
+  double point[3];
+  data->GetPoint(1, point);
+  EXPECT_EQ(Vec3(point[0], point[1], point[2]), cracks[1].position);
+  vtkPointData *points = data->GetPointData();
+  EXPECT_EQ(points->GetArray("time_s")->GetTuple1(0), 0.25);
+  EXPECT_EQ(points->GetArray("mode")->GetTuple1(0), 1.0) << "tension";
+  EXPECT_EQ(points->GetArray("mode")->GetTuple1(1), 2.0) << "shear";
+  EXPECT_EQ(collection_entries(folder.path() / "cracks.pvd").size(), 2u);
+}
+
 TEST(VtkSeriesWriter, ErrorsNameTheFolderOrSeries)
 {
   const TemporaryFolder folder("errors");
