@@ -289,8 +289,8 @@ namespace floe::dem
                      0.0, Bound::open, std::numeric_limits<std::uint32_t>::max(), Bound::open);
   }
 
-  /// Numbers the edges (a pair of vertex indices shared by any number of triangles) and counts
-  /// the triangles sharing each face (1), edge and vertex.
+  /// Numbers the edges (a pair of vertex indices shared by any number of triangles), then lists
+  /// the triangles sharing each feature (build_feature_triangles()).
   void
   TriangleMeshWall::build_features()
   {
@@ -309,23 +309,55 @@ namespace floe::dem
       return std::tie(x.lo, x.hi, x.triangle) < std::tie(y.lo, y.hi, y.triangle);
     });
     triangle_edges_.resize(triangles_.size());
-    std::vector<std::uint32_t> edge_valence;
+    n_edges_ = 0;
     for (std::size_t e = 0; e < entries.size(); ++e)
       {
         const bool new_edge =
           e == 0 || entries[e].lo != entries[e - 1].lo || entries[e].hi != entries[e - 1].hi;
-        if (new_edge)
-          edge_valence.push_back(0);
-        ++edge_valence.back();
-        triangle_edges_[entries[e].triangle][entries[e].corner] = edge_valence.size() - 1;
+        n_edges_ += new_edge;
+        triangle_edges_[entries[e].triangle][entries[e].corner] = n_edges_ - 1;
       }
-    n_edges_ = edge_valence.size();
-    feature_valence_.assign(triangles_.size(), 1);
-    feature_valence_.insert(feature_valence_.end(), edge_valence.begin(), edge_valence.end());
-    feature_valence_.resize(feature_valence_.size() + vertices_.size(), 0);
-    for (const Triangle &t : triangles_)
-      for (const std::uint32_t v : t)
-        ++feature_valence_[triangles_.size() + n_edges_ + v];
+    build_feature_triangles();
+  }
+
+  /// The triangles of every feature, in ascending order, and their shares of its force: 1 for a
+  /// face, equal for an edge, the corner angles over their sum for a vertex (the class comment).
+  void
+  TriangleMeshWall::build_feature_triangles()
+  {
+    const std::uint32_t n_triangles = triangles_.size();
+    const std::size_t   n_features  = n_triangles + n_edges_ + vertices_.size();
+    // A counting sort of (feature, triangle, angle) by feature; triangles come in ascending order.
+    std::vector<double> angle_sum(n_features, 0.0);
+    feature_offsets_.assign(n_features + 1, 0);
+    const auto for_each_feature = [&](const auto &visit) {
+      for (std::uint32_t t = 0; t < n_triangles; ++t)
+        {
+          visit(t, t, 1.0);
+          for (int k = 0; k < 3; ++k)
+            visit(n_triangles + triangle_edges_[t][k], t, 1.0);
+          for (int k = 0; k < 3; ++k)
+            {
+              const Vec3 &corner = vertices_[triangles_[t][k]];
+              const Vec3  a = vertices_[triangles_[t][(k + 1) % 3]] - corner;
+              const Vec3  b = vertices_[triangles_[t][(k + 2) % 3]] - corner;
+              visit(n_triangles + n_edges_ + triangles_[t][k], t, std::atan2(a.cross(b).norm(), a.dot(b)));
+            }
+        }
+    };
+    for_each_feature([&](const std::size_t f, std::uint32_t, const double angle) {
+      ++feature_offsets_[f + 1];
+      angle_sum[f] += angle;
+    });
+    for (std::size_t f = 0; f < n_features; ++f)
+      feature_offsets_[f + 1] += feature_offsets_[f];
+    feature_triangles_.resize(feature_offsets_.back());
+    feature_shares_.resize(feature_offsets_.back());
+    std::vector<std::uint32_t> next(feature_offsets_.begin(), feature_offsets_.end() - 1);
+    for_each_feature([&](const std::size_t f, const std::uint32_t t, const double angle) {
+      feature_triangles_[next[f]] = t;
+      feature_shares_[next[f]++]  = angle / angle_sum[f];
+    });
   }
 
   void
@@ -531,7 +563,7 @@ namespace floe::dem
               ++count;
               first = first && b >= a;
             }
-        contact.flag = first && count == feature_valence_[contact.feature];
+        contact.flag = first && count == feature_offsets_[contact.feature + 1] - feature_offsets_[contact.feature];
         any_genuine  = any_genuine || contact.flag;
         const double distance_squared = (contact.point - centre).squaredNorm();
         if (distance_squared < (contacts_[nearest].point - centre).squaredNorm())
@@ -593,7 +625,8 @@ namespace floe::dem
       }
   }
 
-  /// Sums, serially and in a fixed order, the force on each triangle and the totals on the wall.
+  /// Sums, serially and in a fixed order, the force on each triangle (shared among the triangles
+  /// of an edge or vertex contact's feature), on each vertex and the totals on the wall.
   void
   TriangleMeshWall::sum_loads()
   {
@@ -607,7 +640,8 @@ namespace floe::dem
         {
           const Contact  &c = contacts_[a];
           const Triangle &t = triangles_[c.triangle];
-          triangle_forces_[c.triangle] -= c.force;
+          for (std::uint32_t e = feature_offsets_[c.feature]; e < feature_offsets_[c.feature + 1]; ++e)
+            triangle_forces_[feature_triangles_[e]] -= feature_shares_[e] * c.force;
           for (int corner = 0; corner < 3; ++corner)
             vertex_loads_[t[corner]] -= c.barycentric[corner] * c.force;
           total_force_ -= contacts_[a].force;

@@ -21,9 +21,18 @@
 // particle: the same feature, or else the nearest previous contact point within half a radius, so
 // that a sphere sliding across triangles keeps its history.
 //
-// The force of every contact goes to its triangle (triangle_forces()), for the pressure maps, and
-// to the triangle's vertices (vertex_loads()), for the structure's load. The mesh moves rigidly with a velocity, or follows the structure through
-// set_vertex_motion().
+// The force of every contact goes to the triangles around its point (triangle_forces()), for the
+// pressure maps, and to the vertices of the triangle that carries it (vertex_loads()), for the
+// structure's load. A face contact loads its triangle; an edge or vertex contact is shared among
+// all the triangles around the feature, each in proportion to the angle it subtends at the
+// contact point: pi for every triangle at an edge (equal shares, halves on a two-triangle edge),
+// its corner angle at a vertex. That is the part of a small contact patch round the point that
+// lies on each triangle, so a sphere pressed on a vertex of a flat mesh loads the triangles as a
+// pressure spread evenly round it would, whatever the triangulation (equal shares would give a
+// thin triangle as much as a wide one). The angles are those of the mesh at time 0: rigid motion
+// keeps them, the structure's strains change them by their own order (1e-4). The split changes
+// neither vertex_loads() nor the total force and moment, which depend only on the contact point.
+// The mesh moves rigidly with a velocity, or follows the structure through set_vertex_motion().
 //
 // Call order: prepare() once; update_candidates() at every neighbour-list rebuild (and whenever
 // needs_update() says so); then each step: set_vertex_motion() (optional), add_forces(), move().
@@ -103,7 +112,8 @@ namespace floe::dem
     const std::vector<Vec3>     &vertex_velocities() const { return vertex_velocities_; } ///< [m/s]
     const std::vector<Triangle> &triangles() const { return triangles_; }
     const std::vector<double>   &triangle_areas() const { return triangle_areas_; }     ///< [m^2]
-    /// Force of the particles on each triangle in the last add_forces() [N].
+    /// Force of the particles on each triangle in the last add_forces() [N], an edge or vertex
+    /// contact shared among its triangles (see the class comment); they sum to total_force().
     const std::vector<Vec3>     &triangle_forces() const { return triangle_forces_; }
 
     /// The same forces split among the triangles' vertices by the contact points' barycentric
@@ -125,7 +135,7 @@ namespace floe::dem
     struct Contact
     {
       std::uint32_t feature;                 ///< face t, edge n_t + e or vertex n_t + n_e + v
-      std::uint32_t triangle;                ///< the triangle that carries the force
+      std::uint32_t triangle;                ///< its lowest-numbered triangle: barycentric, velocity
       Vec3          point;                   ///< nearest point of the mesh [m]
       Vec3          barycentric;             ///< of point in its triangle [-]
       Vec3          tangential_displacement; ///< delta_t [m]
@@ -136,6 +146,7 @@ namespace floe::dem
 
     static void check(const TriangleMeshWallParameters &parameters);
     void build_features();
+    void build_feature_triangles();
     void update_triangle_areas();
     Contact nearest_contact(const Vec3 &centre, std::uint32_t triangle) const;
     std::size_t find_touching(std::size_t k, const Vec3 &centre, double radius);
@@ -161,7 +172,11 @@ namespace floe::dem
     std::vector<Vec3>                     vertex_loads_;
     std::vector<std::array<std::uint32_t, 3>> triangle_edges_; ///< edge k joins corners k, k+1
     std::uint32_t                         n_edges_ = 0;
-    std::vector<std::uint32_t>            feature_valence_; ///< triangles sharing each feature
+    // The triangles sharing each feature f (compressed rows): feature_triangles_[e] for e in
+    // [feature_offsets_[f], feature_offsets_[f + 1]), with its share of the feature's force.
+    std::vector<std::uint32_t>            feature_offsets_;
+    std::vector<std::uint32_t>            feature_triangles_;
+    std::vector<double>                   feature_shares_;
     bool                                  updated_ = false;
     ContactTable                          coefficients_;
 

@@ -270,6 +270,12 @@ TEST(TriangleMeshWall, RandomPressesOnTheFlatMeshMatchThePlane)
     }
   EXPECT_LT((force - c.mesh.total_force()).norm(), 1e-12 * c.mesh.total_force().norm());
   EXPECT_LT((moment - c.mesh.total_moment()).norm(), 1e-12 * c.mesh.total_moment().norm());
+  // So do the triangle forces, however the edge and vertex contacts among them were shared.
+  // Tolerance: as above, the same forces in shares summed in another order.
+  Vec3 on_triangles = Vec3::Zero();
+  for (const Vec3 &f : c.mesh.triangle_forces())
+    on_triangles += f;
+  EXPECT_LT((on_triangles - c.mesh.total_force()).norm(), 1e-12 * c.mesh.total_force().norm());
 }
 
 TEST(TriangleMeshWall, ConcaveCornerGivesTwoContacts)
@@ -483,6 +489,109 @@ TEST(TriangleMeshWall, TriangleForcesAddUpToTheLoadOnTheWall)
   const std::size_t face_triangle = 2 * (4 * 8 + 4);
   EXPECT_EQ(c.mesh.triangle_forces()[face_triangle], -c.on_mesh.force[0]);
   EXPECT_EQ(c.mesh.triangle_forces()[face_triangle + 1], Vec3::Zero());
+}
+
+namespace
+{
+  /// The triangles of @p p that have every vertex of @p corners.
+  std::vector<std::size_t>
+  triangles_with(const TriangleMeshWallParameters &p, const std::vector<std::uint32_t> &corners)
+  {
+    std::vector<std::size_t> found;
+    for (std::size_t t = 0; t < p.triangles.size(); ++t)
+      if (std::all_of(corners.begin(), corners.end(), [&](const std::uint32_t v) {
+            return std::find(p.triangles[t].begin(), p.triangles[t].end(), v) != p.triangles[t].end();
+          }))
+        found.push_back(t);
+    return found;
+  }
+
+  /// The angle [rad] of triangle @p t of @p p at its vertex @p v, by the law of cosines' dot product.
+  double
+  corner_angle(const TriangleMeshWallParameters &p, const std::size_t t, const std::uint32_t v)
+  {
+    std::vector<Vec3> legs;
+    for (const std::uint32_t w : p.triangles[t])
+      if (w != v)
+        legs.push_back(p.vertices[w] - p.vertices[v]);
+    return std::acos(legs[0].dot(legs[1]) / (legs[0].norm() * legs[1].norm()));
+  }
+
+  /// Presses one sphere at rest onto @p foot of the mesh @p p (overlap R / 100) and checks that
+  /// the triangles @p sharing the nearest feature carry @p shares of the force on the wall, and
+  /// the others nothing. Tolerance: a share is computed here from acos and in the wall from
+  /// atan2, 1e-15 apart; the forces are those shares of one force, so 1e-14 of it.
+  void
+  expect_shared(const TriangleMeshWallParameters &p, const Vec3 &foot, const std::vector<std::size_t> &sharing,
+                const std::vector<double> &shares)
+  {
+    TriangleMeshWall mesh = make_mesh(p);
+    ParticleStore    particles;
+    particles.add(foot + (radius - 0.01 * radius) * up, radius, density, 0);
+    mesh.update_candidates(particles, skin, {});
+    mesh.add_forces(particles, dt);
+    ASSERT_EQ(mesh.n_contacts(), 1u);
+    const Vec3 on_wall = mesh.total_force();
+    Vec3       sum     = Vec3::Zero();
+    for (std::size_t t = 0; t < p.triangles.size(); ++t)
+      {
+        const auto   k     = std::find(sharing.begin(), sharing.end(), t) - sharing.begin();
+        const double share = k < static_cast<long>(sharing.size()) ? shares[k] : 0.0;
+        EXPECT_LT((mesh.triangle_forces()[t] - share * on_wall).norm(), 1.0e-14 * on_wall.norm())
+          << "triangle " << t << ", share " << share;
+        sum += mesh.triangle_forces()[t];
+      }
+    // Oracle: the split moves no force: the triangles' forces add up to the wall's (the shares
+    // sum to 1 to a few ulp).
+    EXPECT_LT((sum - on_wall).norm(), 1.0e-14 * on_wall.norm());
+  }
+} // namespace
+
+TEST(TriangleMeshWall, EdgeContactLoadsEachOfItsTwoTrianglesHalf)
+{
+  // The grid-line edge from vertex (4, 4) to (5, 4), shared by two coplanar triangles.
+  const TriangleMeshWallParameters p       = flat_grid(8);
+  const std::vector<std::size_t>   sharing = triangles_with(p, {4 * 9 + 4, 4 * 9 + 5});
+  ASSERT_EQ(sharing.size(), 2u);
+  // Oracle: each triangle subtends pi at a point of the edge: half the force each.
+  expect_shared(p, over_edge, sharing, {0.5, 0.5});
+  expect_shared(p, over_diagonal, triangles_with(p, {4 * 9 + 4, 5 * 9 + 5}), {0.5, 0.5});
+}
+
+TEST(TriangleMeshWall, VertexContactLoadsItsTrianglesByTheirAnglesThere)
+{
+  // The grid's interior vertex: of its six triangles, four have 45 degrees there and two 90, so
+  // equal sixths would not be the pressure's split; then a fan of five unequal triangles.
+  const TriangleMeshWallParameters grid    = flat_grid(8);
+  const std::uint32_t              vertex  = 4 * 9 + 4;
+  const std::vector<std::size_t>   sharing = triangles_with(grid, {vertex});
+  std::vector<double>              shares;
+  for (const std::size_t t : sharing)
+    shares.push_back(corner_angle(grid, t, vertex) / (2.0 * M_PI));
+  EXPECT_EQ(std::count_if(shares.begin(), shares.end(), [](double s) { return std::abs(s - 0.125) < 1e-15; }), 4);
+  EXPECT_EQ(std::count_if(shares.begin(), shares.end(), [](double s) { return std::abs(s - 0.25) < 1e-15; }), 2);
+  // Oracle: a pressure spread evenly round the vertex loads each triangle with the part of the
+  // circle round the vertex that it covers, its angle there over 2 pi.
+  expect_shared(grid, interior_vertex, sharing, shares);
+
+  TriangleMeshWallParameters fan = flat_grid(1); // for the material and interaction
+  const std::vector<double>  degrees{0.0, 50.0, 130.0, 200.0, 290.0};
+  fan.vertices = {Vec3::Zero()};
+  fan.triangles.clear();
+  for (std::size_t k = 0; k < degrees.size(); ++k)
+    {
+      const double a = degrees[k] * M_PI / 180.0;
+      fan.vertices.emplace_back(2.0 * spacing * std::cos(a), 2.0 * spacing * std::sin(a), 0.0);
+      fan.triangles.push_back({0, std::uint32_t(k + 1), std::uint32_t((k + 1) % degrees.size() + 1)});
+    }
+  std::vector<std::size_t> all(fan.triangles.size());
+  std::vector<double>      fan_shares;
+  for (std::size_t t = 0; t < all.size(); ++t)
+    {
+      all[t] = t;
+      fan_shares.push_back(corner_angle(fan, t, 0) / (2.0 * M_PI));
+    }
+  expect_shared(fan, Vec3::Zero(), all, fan_shares); // 50, 80, 70, 90 and 70 degrees of 360
 }
 
 TEST(TriangleMeshWall, RigidlyMovingMeshPushesLikeAMovingPlane)
