@@ -1,7 +1,13 @@
 #pragma once
 // What every contact law of the DEM shares (physics.md section 2): the load one contact exerts,
 // the tangential spring–dashpot with its history and Coulomb cap, and the constant-torque rolling
-// resistance. A law (hertz_mindlin.h, hooke.h) gives its normal force and its tangential stiffness
+// resistance. The cap bounds the whole tangential force, spring and dashpot together, as
+// physics.md writes it (|F_t| <= mu |F_n| for F_t = -k_t delta_t - gamma_t v_t) and as LAMMPS's
+// granular tangential models do (Luding 2008, Granular Matter 10:235, eqs. 17-18). LIGGGHTS's
+// `history` model caps the spring alone and adds the dashpot while the spring is below the cap,
+// so that a damped contact that sticks can pass mu |F_n|: a sphere held on a slope could then
+// be pushed beyond what friction can give. Here a contact slides as soon as spring and dashpot
+// together reach the cap. A law (hertz_mindlin.h, hooke.h) gives its normal force and its tangential stiffness
 // and damping for the contact; contact_force() does the rest, so that the history is handled the
 // same way whatever the law. Templates over the vector type (Vec3, or LaneVec3 in the bond
 // kernel's lane loop; see vector.h).
@@ -22,15 +28,16 @@ namespace floe::dem
 
   /// The force on body i of a contact whose law gave @p normal_force (F_n [N], > 0 pushing the
   /// two apart) and the tangential stiffness @p tangential_stiffness (k_t [N/m]) and damping
-  /// @p tangential_damping (gamma_t [kg/s]): F_t = -k_t delta_t - gamma_t v_t, capped at
-  /// mu |F_n| (physics.md section 2).
+  /// @p tangential_damping (gamma_t [kg/s]): F_t = -k_t delta_t - gamma_t v_t, the sum capped
+  /// at mu |F_n| (physics.md section 2). k_t > 0 wherever the trial force is not zero.
   /// @param normal             unit normal from i towards the other body
   /// @param relative_velocity  velocity of i's contact point minus the other's [m/s]
   /// @param approach_speed     relative_velocity . normal [m/s]
   /// @param friction           mu [-]
   /// @param dt                 time step [s]
   /// @param tangential_displacement  delta_t [m], the contact history: rotated into the current
-  ///                           tangent plane, incremented, and truncated at the Coulomb cap
+  ///                           tangent plane, incremented, and, while sliding, set to what gives
+  ///                           the capped force with this step's dashpot
   /// Always inlined, as the laws that call it: the pair loop and the bond kernel's lane loop
   /// need the whole contact in their body (GCC left it out of the pair loop once the System's
   /// file held a second law, and the bed ran 10 % slower).
@@ -50,19 +57,22 @@ namespace floe::dem
     tangential_displacement =
       rotate_into_plane(tangential_displacement, normal) + tangential_velocity * dt;
 
-    // Sliding: the force sits on the Coulomb cap (the spring force scaled down, no dashpot), and
-    // the history, -capped force / k_t, is scaled as the force was; sticking, the scale is 1 and
-    // the dashpot adds to the spring. Selects of scalars only, so that a lane loop runs it
-    // branch-free and a scalar caller computes the cap only when it slides.
-    const V      elastic_force   = -tangential_stiffness * tangential_displacement;
-    const double coulomb_limit   = friction * std::abs(normal_force);
-    const double elastic_squared = elastic_force.squaredNorm();
-    const bool   sliding         = elastic_squared > coulomb_limit * coulomb_limit;
-    const double cap_scale       = sliding ? coulomb_limit / std::sqrt(elastic_squared) : 1.0;
-    const double dashpot         = sliding ? 0.0 : tangential_damping;
-    const V      tangential_force = elastic_force * cap_scale - dashpot * tangential_velocity;
-    tangential_displacement *= cap_scale;
-    return {V(tangential_force - normal_force * normal), std::abs(normal_force)};
+    // The trial force, spring and dashpot, is capped as a whole. Sliding, the force is the trial
+    // force scaled by s onto the cap, and the history is what gives that force with this step's
+    // dashpot: -k_t delta_t' - gamma_t v_t = s (-k_t delta_t - gamma_t v_t), so delta_t' =
+    // s delta_t - (1 - s) (gamma_t / k_t) v_t (Luding's eq. 18). Sticking, s = 1 and the history
+    // stands. Selects of scalars only, so that a lane loop runs it branch-free (where the trial
+    // force is zero, k_t may be too, and the slip term is not selected) and a scalar caller
+    // computes the cap only when it slides.
+    const V tangential_force =
+      -tangential_stiffness * tangential_displacement - tangential_damping * tangential_velocity;
+    const double coulomb_limit = friction * std::abs(normal_force);
+    const double trial_squared = tangential_force.squaredNorm();
+    const bool   sliding       = trial_squared > coulomb_limit * coulomb_limit;
+    const double cap_scale     = sliding ? coulomb_limit / std::sqrt(trial_squared) : 1.0;
+    const double slip_scale    = sliding ? (1.0 - cap_scale) * tangential_damping / tangential_stiffness : 0.0;
+    tangential_displacement    = cap_scale * tangential_displacement - slip_scale * tangential_velocity;
+    return {V(cap_scale * tangential_force - normal_force * normal), std::abs(normal_force)};
   }
 
   /// Constant-torque rolling resistance on body i: -mu_r R* |F_n| w_rel / |w_rel|, with w_rel the

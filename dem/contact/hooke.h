@@ -16,7 +16,8 @@
 // m* that lasts t_c = pi / sqrt(k_n/m* - gamma^2) and rebounds with exp(-gamma t_c) = e of the
 // approach speed, independent of the speed; as with Hertz, the normal force may pull at the very
 // end of a contact (LIGGGHTS's limitForce off), so the restitution is the input e. The history
-// delta_t, the Coulomb cap and the rolling resistance are those of every law (contact_force.h).
+// delta_t, the Coulomb cap and the rolling resistance are those of every law (contact_force.h):
+// the cap bounds spring and dashpot together, where LIGGGHTS's `history` caps the spring alone.
 // Hooke is one alternative of ContactLaw (contact_law.h).
 #include "dem/contact/contact_force.h"
 #include "dem/material.h"

@@ -215,8 +215,8 @@ TEST(Hooke, WallImpactLastsTheOscillatorContactTimeAndReboundsWithTheInputRestit
 TEST(Hooke, SlidingContactIsCappedAtCoulomb)
 {
   // A sphere pressed delta into a steel floor, at rest normally and sliding along x at 0.1 m/s:
-  // the history grows by v dt a step until k_t |delta_t| passes mu F_n (k_t = k_n: at
-  // |delta_t| = mu delta = 3e-6 m, the 4th step).
+  // spring and dashpot together pass mu F_n within the first steps (the dashpot alone, gamma_t v,
+  // is above it from the first), and the contact slides from then on.
   const InteractionProperties interaction{0.5, 0.3, 0.0};
   PlaneWall                   floor = steel_floor(interaction);
   floor.prepare(MaterialTable({ice}, interaction, hooke()));
@@ -236,7 +236,7 @@ TEST(Hooke, SlidingContactIsCappedAtCoulomb)
   // 1e-2 m, so rounding is 1e-14 m of 1e-5 m; 1e-9 leaves room for the fifth root.
   EXPECT_NEAR(force.z(), expected, 1e-9 * expected);
   // Oracle: physics.md section 2, |F_t| <= mu |F_n|, reached while sliding, against the motion;
-  // the cap is a scaling of the spring force, exact to rounding (1e-12).
+  // the cap is a scaling of the tangential force, exact to rounding (1e-12).
   EXPECT_NEAR(-force.x(), interaction.friction * force.z(), 1e-12 * force.z());
   EXPECT_NEAR(force.y(), 0.0, 1e-12 * force.z());
 }

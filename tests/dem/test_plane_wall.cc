@@ -151,6 +151,63 @@ TEST(PlaneWall, SlidingFrictionIsCappedAtCoulomb)
   EXPECT_NEAR(f.z(), hertz_force(overlap), 1.0e-9 * hertz_force(overlap));
 }
 
+TEST(PlaneWall, DampedStickingContactStaysWithinCoulomb)
+{
+  // A sphere pressed delta into the plane and rocked along it, v_t = V cos(omega t), position held:
+  // its spring alone stays at half the Coulomb limit, k_t V / omega = mu F_n / 2, but its dashpot
+  // reaches 1.5 of it, gamma_t V = 1.5 mu F_n (e = 0.1: heavy damping). Capping the spring alone
+  // (LIGGGHTS's history model) would let |F_t| reach 1.6 mu F_n while the contact sticks.
+  const InteractionProperties interaction{0.1, 0.3, 0.0};
+  PlaneWall                   wall    = make_plane(Vec3::UnitZ(), interaction);
+  const double                overlap = 1.0e-5, dt = 1.0e-6;
+  // physics.md section 2 with R* = R, m* = m: k_t = 8 G* sqrt(R delta), gamma_t = -2 sqrt(5/6)
+  // beta sqrt(k_t m), and the Coulomb limit of F_n = 4/3 Y* sqrt(R) delta^(3/2).
+  const double shear_modulus = 1.0 / (2.0 * 1.7 * 1.3 / ice.youngs_modulus + 2.0 * 1.7 * 1.3 / steel.youngs_modulus);
+  const double mass          = density * 4.0 / 3.0 * M_PI * std::pow(radius, 3);
+  const double stiffness     = 8.0 * shear_modulus * std::sqrt(radius * overlap);
+  const double beta          = std::log(0.1) / std::sqrt(std::pow(std::log(0.1), 2) + M_PI * M_PI);
+  const double damping       = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(stiffness * mass);
+  const double limit         = interaction.friction * hertz_force(overlap);
+  const double amplitude     = 1.5 * limit / damping;            // V [m/s]
+  const double frequency     = 2.0 * stiffness * amplitude / limit; // omega [rad/s]
+  ParticleStore particles;
+  particles.add(wall.shape().point + Vec3(0.0, 0.0, radius - overlap), radius, density, 0);
+  wall.update_candidates(particles, 0.5 * radius, {});
+
+  // Oracle: physics.md section 2, F_t = -k_t delta_t - gamma_t v_t with |F_t| <= mu |F_n|, the
+  // history truncated so that it gives the capped force. With the normal fixed, each step then
+  // adds -k_t v dt - gamma_t (v - v_previous) to the last force, and the sum is cut back to the
+  // cap where it passes it. Tolerance: delta, from positions of 0.1 m, is rounded to 3e-12 of
+  // itself, which k_t, gamma_t and the limit feel to that order; 1e-9 of the limit is far above
+  // that and far below the 0.6 of it that a spring-only cap would add, or one step's spring
+  // increment (5e-3 of it).
+  Vec3   expected = Vec3::Zero(), velocity = Vec3::Zero();
+  int    n_capped = 0;
+  for (int step = 1; step <= 2000; ++step)
+    {
+      const Vec3 previous_velocity = velocity;
+      velocity                     = Vec3(amplitude * std::cos(frequency * step * dt), 0.0, 0.0);
+      particles.velocity[0]        = velocity;
+      clear_forces(particles);
+      wall.add_forces(particles, dt);
+      const Vec3 tangential = Vec3(particles.force[0].x(), particles.force[0].y(), 0.0);
+      expected += -stiffness * dt * velocity - damping * (velocity - previous_velocity);
+      if (expected.norm() > limit)
+        {
+          expected *= limit / expected.norm();
+          ++n_capped;
+        }
+      // The cap itself against the law's own F_n (along z), to its rounding.
+      ASSERT_LE(tangential.norm(), interaction.friction * particles.force[0].z() * (1.0 + 1.0e-12))
+        << "step " << step;
+      ASSERT_LT((tangential - expected).norm(), 1.0e-9 * limit) << "step " << step;
+    }
+  // Both regimes were run through: the dashpot holds the force on the cap for two fifths of the
+  // steps (816 of 2000).
+  EXPECT_GT(n_capped, 200);
+  EXPECT_LT(n_capped, 1800);
+}
+
 TEST(PlaneWall, OnlyTheRelativeVelocityMatters)
 {
   // Galilean invariance: a plane moving up at v against a resting sphere pushes like a resting

@@ -215,7 +215,12 @@ TEST(System, SphereThrownOnARoughFloorSlidesAtMuGThenRolls)
   const double slip_time = 2.0 * v0 / (7.0 * mu * g);
   while (system.time() < 0.5 * slip_time)
     system.step();
-  EXPECT_NEAR(system.particles().velocity[0].x(), v0 - mu * g * system.time(), 0.01 * v0);
+  // Oracle: oracles.md Contact, a sliding sphere decelerates at mu g. While it slips the
+  // tangential force sits on the cap, mu F_n, at every step from the first (spring and dashpot
+  // together reach it at once), and F_n = m g at the static overlap, so the speed falls by
+  // mu g dt a step to rounding: 1e-12 of v0 over the 12,000 steps. 1e-9 of v0 is far below one
+  // step's deceleration (1.2e-5 of v0), which a step of sticking would miss.
+  EXPECT_NEAR(system.particles().velocity[0].x(), v0 - mu * g * system.time(), 1.0e-9 * v0);
   while (system.time() < 1.5 * slip_time)
     system.step();
   EXPECT_NEAR(system.particles().velocity[0].x(), 5.0 / 7.0 * v0, 0.01 * v0);
