@@ -88,6 +88,7 @@ namespace floe::cases
     std::size_t n_shear = 0;
     for (const dem::BrokenBond &c : simulation_.system->broken_bonds())
       n_shear += c.mode == dem::BondState::broken_shear;
-    summary["cracks"] = {{"tension", simulation_.system->broken_bonds().size() - n_shear}, {"shear", n_shear}};
+    const std::size_t n_tension = simulation_.system->broken_bonds().size() - n_shear;
+    summary["cracks"]           = {{"tension", n_tension}, {"shear", n_shear}};
   }
 } // namespace floe::cases

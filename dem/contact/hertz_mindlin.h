@@ -1,11 +1,11 @@
 #pragma once
 // The Hertz–Mindlin spring–dashpot contact law of physics.md section 2, in the form of LIGGGHTS's
 // `hertz` model (which the study used), with tangential history, the Coulomb cap on spring and
-// dashpot together (physics.md; LIGGGHTS caps the spring alone, contact_force.h says why not) and
-// optional constant-torque rolling resistance (contact_force.h). It serves every contact of a scene that
-// chose it (keyword `hertz`, the default): particle–particle, the contact part of a bonded pair,
-// and particle–wall (R*, m* of the wall infinite). The attractive normal force at the very end of
-// a contact is kept, not clipped, so the restitution of a collision is the input e (oracles.md,
+// dashpot together (as physics.md has it; LIGGGHTS caps the spring alone: contact_force.h) and
+// optional constant-torque rolling resistance. It serves every contact of a scene that chose it
+// (keyword `hertz`, the default): particle–particle, the contact part of a bonded pair, and
+// particle–wall (R*, m* of the wall infinite). The attractive normal force at the very end of a
+// contact is kept, not clipped, so the restitution of a collision is the input e (oracles.md,
 // Contact). HertzMindlin is one alternative of ContactLaw (contact_law.h).
 #include "dem/contact/contact_force.h"
 #include "dem/material.h"

@@ -563,7 +563,9 @@ namespace floe::dem
               ++count;
               first = first && b >= a;
             }
-        contact.flag = first && count == feature_offsets_[contact.feature + 1] - feature_offsets_[contact.feature];
+        const std::uint32_t n_sharing =
+          feature_offsets_[contact.feature + 1] - feature_offsets_[contact.feature];
+        contact.flag = first && count == n_sharing;
         any_genuine  = any_genuine || contact.flag;
         const double distance_squared = (contact.point - centre).squaredNorm();
         if (distance_squared < (contacts_[nearest].point - centre).squaredNorm())

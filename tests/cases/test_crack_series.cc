@@ -69,8 +69,8 @@ namespace
     parameters.time_step = dt;
     cases::Simulation simulation;
     simulation.system = std::make_unique<dem::System>(
-      std::move(particles), dem::MaterialTable({dem::Material{"ice", youngs, poisson, density}}, {0.1, 0.3, 0.0}),
-      parameters);
+      std::move(particles),
+      dem::MaterialTable({dem::Material{"ice", youngs, poisson, density}}, {0.1, 0.3, 0.0}), parameters);
     dem::ParallelBondParameters bond;
     bond.youngs_modulus   = youngs;
     bond.poisson_ratio    = poisson;
@@ -107,10 +107,12 @@ namespace
   /// Checks the one row of @p r against the crack the System recorded and the expected @p mode
   /// and failure time @p expected_time [s], within @p time_tolerance [s].
   void
-  expect_one_crack(const CrackRun &r, const std::string &mode, const double expected_time, const double time_tolerance)
+  expect_one_crack(const CrackRun &r, const std::string &mode, const double expected_time,
+                   const double time_tolerance)
   {
     ASSERT_EQ(r.rows.size(), 2u) << "a header and one crack";
-    EXPECT_EQ(r.rows[0], (std::vector<std::string>{"t_s", "x_m", "y_m", "z_m", "mode", "particle_a", "particle_b"}));
+    EXPECT_EQ(r.rows[0],
+              (std::vector<std::string>{"t_s", "x_m", "y_m", "z_m", "mode", "particle_a", "particle_b"}));
     const std::vector<std::string> &row = r.rows[1];
     ASSERT_EQ(row.size(), 7u);
     // The row is the System's record, printed to read back bit for bit (17 digits).

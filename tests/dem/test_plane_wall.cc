@@ -162,7 +162,8 @@ TEST(PlaneWall, DampedStickingContactStaysWithinCoulomb)
   const double                overlap = 1.0e-5, dt = 1.0e-6;
   // physics.md section 2 with R* = R, m* = m: k_t = 8 G* sqrt(R delta), gamma_t = -2 sqrt(5/6)
   // beta sqrt(k_t m), and the Coulomb limit of F_n = 4/3 Y* sqrt(R) delta^(3/2).
-  const double shear_modulus = 1.0 / (2.0 * 1.7 * 1.3 / ice.youngs_modulus + 2.0 * 1.7 * 1.3 / steel.youngs_modulus);
+  const double shear_modulus =
+    1.0 / (2.0 * 1.7 * 1.3 / ice.youngs_modulus + 2.0 * 1.7 * 1.3 / steel.youngs_modulus);
   const double mass          = density * 4.0 / 3.0 * M_PI * std::pow(radius, 3);
   const double stiffness     = 8.0 * shear_modulus * std::sqrt(radius * overlap);
   const double beta          = std::log(0.1) / std::sqrt(std::pow(std::log(0.1), 2) + M_PI * M_PI);

@@ -522,8 +522,8 @@ namespace
   /// the others nothing. Tolerance: a share is computed here from acos and in the wall from
   /// atan2, 1e-15 apart; the forces are those shares of one force, so 1e-14 of it.
   void
-  expect_shared(const TriangleMeshWallParameters &p, const Vec3 &foot, const std::vector<std::size_t> &sharing,
-                const std::vector<double> &shares)
+  expect_shared(const TriangleMeshWallParameters &p, const Vec3 &foot,
+                const std::vector<std::size_t> &sharing, const std::vector<double> &shares)
   {
     TriangleMeshWall mesh = make_mesh(p);
     ParticleStore    particles;
@@ -568,8 +568,11 @@ TEST(TriangleMeshWall, VertexContactLoadsItsTrianglesByTheirAnglesThere)
   std::vector<double>              shares;
   for (const std::size_t t : sharing)
     shares.push_back(corner_angle(grid, t, vertex) / (2.0 * M_PI));
-  EXPECT_EQ(std::count_if(shares.begin(), shares.end(), [](double s) { return std::abs(s - 0.125) < 1e-15; }), 4);
-  EXPECT_EQ(std::count_if(shares.begin(), shares.end(), [](double s) { return std::abs(s - 0.25) < 1e-15; }), 2);
+  const auto n_shares = [&](const double share) {
+    return std::count_if(shares.begin(), shares.end(), [&](double s) { return std::abs(s - share) < 1e-15; });
+  };
+  EXPECT_EQ(n_shares(0.125), 4);
+  EXPECT_EQ(n_shares(0.25), 2);
   // Oracle: a pressure spread evenly round the vertex loads each triangle with the part of the
   // circle round the vertex that it covers, its angle there over 2 pi.
   expect_shared(grid, interior_vertex, sharing, shares);
