@@ -65,18 +65,15 @@ namespace floe::cases::analysis
   }
 
   void
-  LoadProfiles::bin_forces(const std::vector<Vec3> &triangle_forces, std::vector<Vec3> &depth,
-                           std::vector<Vec3> &polar) const
+  LoadProfiles::bin_forces(const std::vector<Vec3> &triangle_forces, const std::vector<std::uint32_t> &loaded,
+                           std::vector<Vec3> &depth, std::vector<Vec3> &polar) const
   {
     depth.assign(depth_bins_.n, Vec3::Zero());
     polar.assign(polar_bins_.n, Vec3::Zero());
-    for (std::size_t t = 0; t < triangle_forces.size(); ++t)
+    for (const std::uint32_t t : loaded)
       {
-        const Vec3 &f = triangle_forces[t];
-        if (f.x() == 0.0 && f.y() == 0.0 && f.z() == 0.0)
-          continue;
-        depth[depth_bin_[t]] += f;
-        polar[polar_bin_[t]] += f;
+        depth[depth_bin_[t]] += triangle_forces[t];
+        polar[polar_bin_[t]] += triangle_forces[t];
       }
   }
 
@@ -93,17 +90,14 @@ namespace floe::cases::analysis
   }
 
   void
-  LoadProfiles::add_step(const std::vector<Vec3> &triangle_forces)
+  LoadProfiles::add_step(const std::vector<Vec3> &triangle_forces, const std::vector<std::uint32_t> &loaded)
   {
-    bin_forces(triangle_forces, depth_step_, polar_step_);
+    bin_forces(triangle_forces, loaded, depth_step_, polar_step_);
     add_magnitudes(depth_step_, depth_);
     add_magnitudes(polar_step_, polar_);
-    for (std::size_t t = 0; t < triangle_forces.size(); ++t)
+    for (const std::uint32_t t : loaded)
       {
-        const Vec3 &f = triangle_forces[t];
-        if (f.x() == 0.0 && f.y() == 0.0 && f.z() == 0.0)
-          continue;
-        const double p = std::abs(f.dot(unit_normal_[t])) * inverse_area_[t];
+        const double p = std::abs(triangle_forces[t].dot(unit_normal_[t])) * inverse_area_[t];
         pressure_sum_[t] += p;
         pressure_max_[t] = std::max(pressure_max_[t], p);
       }

@@ -46,12 +46,13 @@ namespace floe::cases::analysis
     LoadProfiles(const std::vector<dem::Vec3> &vertices, const std::vector<Triangle> &triangles,
                  const dem::Vec3 &axis, double depth_bin_height, double sector_width_deg);
 
-    /// Adds one step's force on each triangle [N] (one per triangle, in the mesh's order).
-    void add_step(const std::vector<dem::Vec3> &triangle_forces);
+    /// Adds one step's force on each triangle [N] (one per triangle, in the mesh's order), of
+    /// which only the @p loaded triangles (each once) may be non-zero.
+    void add_step(const std::vector<dem::Vec3> &triangle_forces, const std::vector<std::uint32_t> &loaded);
 
     /// The force of one step in each depth bin and each sector [N]: each sums to the total.
-    void bin_forces(const std::vector<dem::Vec3> &triangle_forces, std::vector<dem::Vec3> &depth,
-                    std::vector<dem::Vec3> &polar) const;
+    void bin_forces(const std::vector<dem::Vec3> &triangle_forces, const std::vector<std::uint32_t> &loaded,
+                    std::vector<dem::Vec3> &depth, std::vector<dem::Vec3> &polar) const;
 
     const Bins        &depth_bins() const { return depth_bins_; } ///< z [m]
     const Bins        &polar_bins() const { return polar_bins_; } ///< angle [degrees]

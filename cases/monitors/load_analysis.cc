@@ -107,7 +107,7 @@ namespace floe::cases
     const dem::Vec3 f = wall.total_force();
     for (int k = 0; k < 3; ++k)
       bins_[bin][k].add(f[k]);
-    profiles_.add_step(wall.triangle_forces());
+    profiles_.add_step(wall.triangle_forces(), wall.loaded_triangles());
   }
 
   void

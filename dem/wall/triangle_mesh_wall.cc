@@ -262,6 +262,8 @@ namespace floe::dem
     triangles_   = std::move(parameters.triangles);
     vertex_velocities_.assign(vertices_.size(), parameters.velocity);
     triangle_forces_.assign(triangles_.size(), Vec3::Zero());
+    triangle_loaded_.assign(triangles_.size(), 0);
+    loaded_triangles_.reserve(triangles_.size());
     vertex_loads_.assign(vertices_.size(), Vec3::Zero());
     build_features();
     update_triangle_areas();
@@ -632,7 +634,10 @@ namespace floe::dem
   void
   TriangleMeshWall::sum_loads()
   {
-    std::fill(triangle_forces_.begin(), triangle_forces_.end(), Vec3::Zero());
+    // only the triangles loaded in the last step carry a force to clear
+    for (const std::uint32_t t : loaded_triangles_)
+      triangle_forces_[t] = Vec3::Zero(), triangle_loaded_[t] = 0;
+    loaded_triangles_.clear();
     std::fill(vertex_loads_.begin(), vertex_loads_.end(), Vec3::Zero());
     total_force_      = Vec3::Zero();
     total_moment_     = Vec3::Zero();
@@ -643,7 +648,12 @@ namespace floe::dem
           const Contact  &c = contacts_[a];
           const Triangle &t = triangles_[c.triangle];
           for (std::uint32_t e = feature_offsets_[c.feature]; e < feature_offsets_[c.feature + 1]; ++e)
-            triangle_forces_[feature_triangles_[e]] -= feature_shares_[e] * c.force;
+            {
+              const std::uint32_t loaded = feature_triangles_[e];
+              if (!triangle_loaded_[loaded])
+                triangle_loaded_[loaded] = 1, loaded_triangles_.push_back(loaded);
+              triangle_forces_[loaded] -= feature_shares_[e] * c.force;
+            }
           for (int corner = 0; corner < 3; ++corner)
             vertex_loads_[t[corner]] -= c.barycentric[corner] * c.force;
           total_force_ -= contacts_[a].force;
@@ -684,6 +694,12 @@ namespace floe::dem
         previous_contacts_.resize(contacts_.size());
         n_previous_contacts_.assign(n_contacts_.size(), 0);
         update_triangle_areas();
+        // the loads again from the contacts (the same sums in the same order), which lists the
+        // loaded triangles
+        std::fill(triangle_forces_.begin(), triangle_forces_.end(), Vec3::Zero());
+        std::fill(triangle_loaded_.begin(), triangle_loaded_.end(), 0);
+        loaded_triangles_.clear();
+        sum_loads();
       }
   }
 

@@ -115,6 +115,10 @@ namespace floe::dem
     /// Force of the particles on each triangle in the last add_forces() [N], an edge or vertex
     /// contact shared among its triangles (see the class comment); they sum to total_force().
     const std::vector<Vec3>     &triangle_forces() const { return triangle_forces_; }
+    /// The triangles that the last add_forces() loaded, each once, in the order of the contacts
+    /// that load them; every other triangle's force is zero. A monitor that reads the forces
+    /// every step visits these instead of the whole mesh.
+    const std::vector<std::uint32_t> &loaded_triangles() const { return loaded_triangles_; }
 
     /// The same forces split among the triangles' vertices by the contact points' barycentric
     /// coordinates [N]: their sum is total_force() and their moment about the origin the moment
@@ -169,6 +173,8 @@ namespace floe::dem
     std::vector<Vec3>                     vertices_at_update_;
     std::vector<double>                   triangle_areas_;
     std::vector<Vec3>                     triangle_forces_;
+    std::vector<std::uint32_t>            loaded_triangles_;
+    std::vector<std::uint8_t>             triangle_loaded_; ///< 1 where in loaded_triangles_
     std::vector<Vec3>                     vertex_loads_;
     std::vector<std::array<std::uint32_t, 3>> triangle_edges_; ///< edge k joins corners k, k+1
     std::uint32_t                         n_edges_ = 0;

@@ -155,14 +155,19 @@ TEST(LoadProfiles, TheirBinsSumToTheTotalForceAtEveryStepOfAConeRun)
       simulation.loop->step();
       if (wall.n_contacts() == 0 && steps == 0)
         continue;
-      profiles.add_step(wall.triangle_forces());
-      profiles.bin_forces(wall.triangle_forces(), depth, polar);
+      profiles.add_step(wall.triangle_forces(), wall.loaded_triangles());
+      profiles.bin_forces(wall.triangle_forces(), wall.loaded_triangles(), depth, polar);
       dem::Vec3 depth_sum = dem::Vec3::Zero(), polar_sum = dem::Vec3::Zero();
       for (const dem::Vec3 &f : depth)
         depth_sum += f;
       for (const dem::Vec3 &f : polar)
         polar_sum += f;
       const dem::Vec3 total = wall.total_force();
+      // every triangle outside the loaded list carries nothing
+      dem::Vec3 all_triangles = dem::Vec3::Zero();
+      for (const dem::Vec3 &f : wall.triangle_forces())
+        all_triangles += f;
+      ASSERT_LE((all_triangles - total).norm(), 1e-9 * (1.0 + total.norm())) << "step " << steps;
       ASSERT_LE((depth_sum - total).norm(), 1e-9 * (1.0 + total.norm())) << "step " << steps;
       ASSERT_LE((polar_sum - total).norm(), 1e-9 * (1.0 + total.norm())) << "step " << steps;
       total_sum += total;
@@ -192,8 +197,8 @@ TEST(LoadProfiles, APressureIsTheNormalForceOverTheArea)
   // One triangle in the plane z = 0 of area 1/2: a force (3, 4, -2) N gives a pressure of 4 Pa.
   const std::vector<dem::Vec3> vertices{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   LoadProfiles                 profiles(vertices, {{0, 1, 2}}, dem::Vec3(-1, 0, 0), 0.1, 10.0);
-  profiles.add_step({dem::Vec3(3, 4, -2)});
-  profiles.add_step({dem::Vec3(0, 0, 0)});
+  profiles.add_step({dem::Vec3(3, 4, -2)}, {0});
+  profiles.add_step({dem::Vec3(0, 0, 0)}, {});
   EXPECT_DOUBLE_EQ(profiles.pressure_max()[0], 4.0);
   EXPECT_DOUBLE_EQ(profiles.pressure_sum()[0], 4.0);
   EXPECT_EQ(profiles.n_steps(), 2u);

@@ -489,6 +489,23 @@ TEST(TriangleMeshWall, TriangleForcesAddUpToTheLoadOnTheWall)
   const std::size_t face_triangle = 2 * (4 * 8 + 4);
   EXPECT_EQ(c.mesh.triangle_forces()[face_triangle], -c.on_mesh.force[0]);
   EXPECT_EQ(c.mesh.triangle_forces()[face_triangle + 1], Vec3::Zero());
+  // Oracle: the loaded triangles are those with a force, each once: 1 (face) + 2 (edge) + 6
+  // (vertex).
+  std::vector<std::uint32_t> loaded = c.mesh.loaded_triangles(), nonzero;
+  for (std::uint32_t t = 0; t < c.mesh.triangle_forces().size(); ++t)
+    if (c.mesh.triangle_forces()[t] != Vec3::Zero())
+      nonzero.push_back(t);
+  std::sort(loaded.begin(), loaded.end());
+  EXPECT_EQ(loaded, nonzero);
+  EXPECT_EQ(loaded.size(), 9u);
+  // Lifted off the mesh, the particles leave no force behind on any triangle.
+  for (Vec3 &x : c.on_mesh.position)
+    x += 2.0 * radius * up;
+  c.update();
+  c.step(false);
+  EXPECT_TRUE(c.mesh.loaded_triangles().empty());
+  for (const Vec3 &f : c.mesh.triangle_forces())
+    ASSERT_EQ(f, Vec3::Zero());
 }
 
 namespace
