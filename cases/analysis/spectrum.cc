@@ -87,8 +87,9 @@ namespace floe::cases::analysis
     for (std::size_t k = 2; k < p.size(); ++k)
       if (p[k] > p[peak])
         peak = k;
+    // refined only at a local maximum, where the parabola's vertex lies within half a bin
     double shift = 0.0;
-    if (peak + 1 < p.size())
+    if (peak + 1 < p.size() && p[peak - 1] <= p[peak] && p[peak + 1] <= p[peak])
       {
         const double curvature = p[peak - 1] - 2.0 * p[peak] + p[peak + 1];
         if (curvature < 0.0)

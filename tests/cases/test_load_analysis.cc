@@ -80,6 +80,18 @@ TEST(Spectrum, DensityIntegratesToTheVariance)
   EXPECT_NEAR(dominant_frequency(s), 7.3, 0.5 * s.resolution);
 }
 
+TEST(Spectrum, APeakAtTheLowerEdgeOfTheSearchIsNotExtrapolatedBelowIt)
+{
+  // A slow drift of the load (most power in bin 1, below the band searched) and a weak tone:
+  // the dominant frequency stays within half a bin of a searched bin, never below 1.5 bins.
+  const double        rate = 100.0;
+  std::vector<double> x;
+  for (int i = 0; i < 4000; ++i)
+    x.push_back(10.0 * std::sin(2.0 * M_PI * 0.05 * i / rate) + 0.1 * std::sin(2.0 * M_PI * 9.0 * i / rate));
+  const PowerSpectrum s = welch_spectrum(x, rate, 1000);
+  EXPECT_GE(dominant_frequency(s), 1.5 * s.resolution);
+}
+
 TEST(LoadStatistics, ASineHasItsKnownMomentsAndExtremes)
 {
   // 10 periods of A sin: mean 0, std A / sqrt 2, max A, min -A (sampled finely enough that the
