@@ -3,6 +3,8 @@
 #include "dem/lattice.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 namespace floe::cases
 {
@@ -25,7 +27,21 @@ namespace floe::cases
     {
       const double front =
         cone.centre.x() - 0.5 * cone.waterline_diameter - ice.initial_gap - 0.5 * ice.particle_diameter;
-      return front - ice.length;
+      return front - ice.sheet_length();
+    }
+
+    /// Whether a particle at @p y [m] lies in a driven side strip.
+    bool
+    in_side_strip(const IceParameters &ice, const double y)
+    {
+      return ice.side_boundary == SideBoundary::driven && std::abs(y) > 0.5 * ice.width - ice.side_strip_width;
+    }
+
+    /// A sheet's row: its layer (the height of its centres) and its place across the drift.
+    std::pair<long, long>
+    row_of(const Vec3 &x, const double diameter)
+    {
+      return {std::lround(x.z() / (0.1 * diameter)), std::lround(x.y() / (0.1 * diameter))};
     }
   } // namespace
 
@@ -35,7 +51,7 @@ namespace floe::cases
     dem::HcpSheetParameters sheet;
     // The lattice's x is the drift direction: its "width" (x) is the ice's length along the
     // drift, its "length" (y) the ice's width across it.
-    sheet.width             = ice.length;
+    sheet.width             = ice.sheet_length();
     sheet.length            = ice.width;
     sheet.particle_diameter = ice.particle_diameter;
     sheet.n_layers          = ice.n_layers;
@@ -50,10 +66,56 @@ namespace floe::cases
       {
         particles.position[i].z() += shift;
         particles.velocity[i] = Vec3(ice.drift_speed, 0.0, 0.0);
-        if (particles.position[i].x() < sheet.origin.x() + ice.pusher_depth)
+        if (particles.position[i].x() < sheet.origin.x() + ice.pusher_depth ||
+            in_side_strip(ice, particles.position[i].y()))
           particles.motion[i] = dem::Motion::prescribed;
       }
     return particles;
+  }
+
+  // The batch: for each row (a layer's line of centres along x) its back particle, moved one
+  // period upstream; copied from the sheet, so it floats at the sheet's draft.
+  dem::InflowParameters
+  ice_inflow(const IceParameters &ice, const WaterParameters &water, const structure::ConeGeometry &cone)
+  {
+    const dem::ParticleStore sheet = make_ice_sheet(ice, water, cone);
+    const double             d     = ice.particle_diameter;
+    std::map<std::pair<long, long>, std::size_t> back_of_row;
+    for (std::size_t i = 0; i < sheet.size(); ++i)
+      {
+        const auto [row, inserted] = back_of_row.try_emplace(row_of(sheet.position[i], d), i);
+        if (!inserted && sheet.position[i].x() < sheet.position[row->second].x())
+          row->second = i;
+      }
+    dem::InflowParameters inflow;
+    for (const auto &[row, i] : back_of_row)
+      {
+        const std::size_t k = inflow.batch.add(sheet.position[i] - Vec3(d, 0.0, 0.0), sheet.radius[i],
+                                               ice.material.density, sheet.material[i], sheet.velocity[i]);
+        inflow.batch.motion[k] = dem::Motion::prescribed;
+      }
+    inflow.drift_speed     = ice.drift_speed;
+    inflow.period          = d;
+    inflow.release_x       = sheet_back(ice, cone) + ice.pusher_depth;
+    inflow.held_half_width = ice.side_boundary == SideBoundary::driven ? 0.5 * ice.width - ice.side_strip_width
+                                                                       : HUGE_VAL;
+    return inflow;
+  }
+
+  std::vector<dem::PlaneWall::Parameters>
+  ice_side_walls(const IceParameters &ice)
+  {
+    std::vector<dem::PlaneWall::Parameters> walls;
+    for (const double side : {-1.0, 1.0})
+      {
+        dem::PlaneWall::Parameters wall;
+        wall.name        = side < 0.0 ? "side wall y-" : "side wall y+";
+        wall.point       = Vec3(0.0, side * 0.5 * (ice.width + ice.particle_diameter), 0.0);
+        wall.normal      = Vec3(0.0, -side, 0.0);
+        wall.interaction = ice.interaction;
+        walls.push_back(wall);
+      }
+    return walls;
   }
 
   dem::SystemParameters
@@ -63,9 +125,10 @@ namespace floe::cases
     parameters.time_step        = run.time_step;
     parameters.max_impact_speed = std::max(min_impact_speed, impact_speed_per_drift_speed * ice.drift_speed);
     const double back = sheet_back(ice, cone);
+    const double downstream = ice.window_length > 0.0 ? 0.0 : ice.length;
     parameters.domain = dem::DomainBox{
       Vec3(back - domain_margin, -0.5 * ice.width - domain_margin, -cone.shaft_depth - domain_margin),
-      Vec3(cone.centre.x() + 0.5 * cone.waterline_diameter + ice.length + domain_margin,
+      Vec3(cone.centre.x() + 0.5 * cone.waterline_diameter + downstream + domain_margin,
            0.5 * ice.width + domain_margin, cone.height_above_waterline + domain_margin)};
     return parameters;
   }

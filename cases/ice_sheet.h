@@ -1,26 +1,45 @@
 #pragma once
 // The ice of a scene as the DEM sees it at t = 0: the HCP sheet placed in front of the structure
-// and set drifting, and the DEM's integration settings that follow from it (the box outside
-// which a particle is lost, the impact speed the Hertz time-step limit must allow for).
+// and set drifting, what holds it (the pusher strip or the inflow boundary at its back, the
+// walls or driven strips at its sides), and the DEM's integration settings that follow from it
+// (the box outside which a particle is lost, the impact speed the Hertz time-step limit must
+// allow for).
 #include "cases/parameters/ice_parameters.h"
 #include "cases/parameters/run_parameters.h"
 #include "cases/parameters/water_parameters.h"
+#include "dem/inflow.h"
 #include "dem/particles.h"
+#include "dem/wall/plane_wall.h"
 #include "dem/system.h"
 #include "structure/cone_geometry.h"
+
+#include <vector>
 
 namespace floe::cases
 {
   /// The sheet of @p ice: floating at the equilibrium draft of its packing (in @p water: its
   /// spheres' buoyancy equals its weight; its bottom at z = 0 in a dry scene), its front initial_gap off the cone's waterline, spanning y in [-width/2, width/2]
-  /// and x over its length behind the front; every particle drifts at the drift speed along +x,
-  /// and the back strip of pusher depth is prescribed to keep doing so.
+  /// and x over its length (IceParameters::sheet_length()) behind the front; every particle
+  /// drifts at the drift speed along +x, and the back strip of pusher depth (and with driven
+  /// sides the side strips) is prescribed to keep doing so.
   dem::ParticleStore make_ice_sheet(const IceParameters &ice, const WaterParameters &water,
                                     const structure::ConeGeometry &cone);
 
+  /// The inflow boundary of the windowed sheet (IceParameters::window_length > 0) that
+  /// make_ice_sheet() makes of the same parameters: the lattice's period along x is the particle
+  /// diameter, the batch one more particle at the back of each of the sheet's rows at t = 0, the
+  /// release line the pusher depth from the sheet's back at t = 0.
+  dem::InflowParameters ice_inflow(const IceParameters &ice, const WaterParameters &water,
+                                   const structure::ConeGeometry &cone);
+
+  /// The basin's walls at the sheet's sides (SideBoundary::walls): planes touching the outer
+  /// spheres at t = 0, facing the sheet, with the ice's restitution and friction.
+  std::vector<dem::PlaneWall::Parameters> ice_side_walls(const IceParameters &ice);
+
   /// The DEM's settings for that sheet: the run's time step, the impact speed of the Hertz
-  /// limit, and the domain (the sheet's back to one sheet length past the cone, the cone's
-  /// depth and height, with a margin) outside which a particle is dropped.
+  /// limit, and the domain outside which a particle is dropped: the sheet's back to one sheet
+  /// length past the cone (with an inflow: to the cone's back, where the rubble has left the
+  /// structure's reach), the cone's depth and height, with a margin.
   dem::SystemParameters ice_system_parameters(const RunParameters &run, const IceParameters &ice,
                                               const structure::ConeGeometry &cone);
 } // namespace floe::cases

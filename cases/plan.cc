@@ -1,7 +1,11 @@
 #include "cases/plan.h"
 
+#include "cases/ice_sheet.h"
 #include "cases/monitors/load_analysis.h"
 
+#include <omp.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -9,8 +13,28 @@ namespace floe::cases
 {
   namespace
   {
-    /// The measured speed of the bonded sheet on one core (README), for the expected run time.
-    constexpr double measured_particle_steps_per_second = 6.0e6;
+    /// The speed of the DEM on this machine with the run's threads is measured on a copy of the
+    /// system, stepped for at least this long and this many steps.
+    constexpr double       speed_probe_seconds = 0.3;
+    constexpr std::size_t  speed_probe_steps   = 20;
+
+    /// The particle-steps per second of @p system's DEM here and now (the structure not counted).
+    double
+    measured_speed(const dem::System &system)
+    {
+      using clock = std::chrono::steady_clock;
+      dem::System       probe = system;
+      const auto        start = clock::now();
+      std::size_t       steps = 0;
+      double            seconds = 0.0;
+      while (steps < speed_probe_steps || seconds < speed_probe_seconds)
+        {
+          probe.step();
+          ++steps;
+          seconds = std::chrono::duration<double>(clock::now() - start).count();
+        }
+      return static_cast<double>(probe.particles().size()) * steps / seconds;
+    }
 
     void
     print_structure(const Simulation &simulation)
@@ -26,6 +50,29 @@ namespace floe::cases
           for (const double f : s->natural_frequencies())
             std::printf(" %.4g", f);
         }
+      std::printf("\n");
+    }
+
+    /// How the sheet is held: its back (pusher strip or inflow boundary) and its sides.
+    void
+    print_ice_boundaries(const Scene &scene, const Simulation &simulation)
+    {
+      const IceParameters &ice = scene.ice;
+      static const char *const sides[] = {"free", "the basin's walls", "driven strips"};
+      std::printf("ice: %.4g m wide, %.4g m long; sides: %s", ice.width, ice.sheet_length(),
+                  sides[static_cast<int>(ice.side_boundary)]);
+      if (ice.side_boundary == SideBoundary::driven)
+        std::printf(" of %.4g m", ice.side_strip_width);
+      if (simulation.inflow)
+        {
+          const dem::InflowParameters &inflow = simulation.inflow->parameters();
+          std::printf("; back: an inflow boundary feeding a row of %zu particles every %.4g s (the window stays "
+                      "%.4g m long; particles past x = %.4g m, downstream of the cone, are cleared)",
+                      inflow.batch.size(), inflow.period / inflow.drift_speed, ice.window_length,
+                      ice_system_parameters(scene.run, ice, scene.structure.model.cone).domain->upper.x());
+        }
+      else
+        std::printf("; back: the pusher strip, %.4g m, drifting with the sheet", ice.pusher_depth);
       std::printf("\n");
     }
 
@@ -66,11 +113,14 @@ namespace floe::cases
                 "%s limit)\n",
                 system.time_step(), l.rayleigh, l.contact_time_name.c_str(), l.contact, l.bond, l.bound,
                 l.binding.c_str());
+    print_ice_boundaries(scene, simulation);
     print_structure(simulation);
     print_analysis(scene);
-    std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB; about %.0f s at %.3g "
-                "particle-steps/s per core\n",
-                steps, scene.run.end_time, steps * n, system.memory_bytes() / 1e6,
-                steps * n / measured_particle_steps_per_second, measured_particle_steps_per_second);
+    const double speed = measured_speed(system);
+    std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB; about %.0f s for the ice "
+                "at %.3g particle-steps/s (measured here on %d threads: %.0f s per simulated second)\n",
+                steps, scene.run.end_time, steps * n, system.memory_bytes() / 1e6, steps * n / speed, speed,
+                n >= dem::System::min_particles_for_threads ? omp_get_max_threads() : 1,
+                n / system.time_step() / speed);
   }
 } // namespace floe::cases

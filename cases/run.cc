@@ -138,7 +138,7 @@ namespace floe::cases
   void
   Run::advance()
   {
-    simulation_.loop->step();
+    simulation_.step();
   }
 
   void

@@ -46,7 +46,12 @@ namespace floe::cases
     simulation.system->add_wall(dem::TriangleMeshWall(coupling::structure_wall(
       std::move(vertices), std::move(triangles), structure.model.material, structure.interaction,
       structure.rigid_velocity)));
+    if (ice.side_boundary == SideBoundary::walls)
+      for (const dem::PlaneWall::Parameters &wall : ice_side_walls(ice))
+        simulation.system->add_wall(dem::PlaneWall(wall));
     simulation.system->initialize();
+    if (ice.window_length > 0.0)
+      simulation.inflow.emplace(ice_inflow(ice, water, structure.model.cone));
     simulation.loop = std::make_unique<coupling::CoSimulation>(*simulation.system, 0, simulation.structure.get(),
                                                                coupling, timer);
     return simulation;

@@ -1,11 +1,14 @@
 #pragma once
 // What a scene builds and a run advances: the DEM system with the structure's surface as its
-// wall 0, the structure (none for an STL surface), and the loop that couples them.
+// wall 0, the structure (none for an STL surface), the loop that couples them, and the inflow
+// boundary that feeds the ice where the scene has one.
 #include "coupling/co_simulation.h"
+#include "dem/inflow.h"
 #include "dem/system.h"
 #include "structure/structure_model.h"
 
 #include <memory>
+#include <optional>
 
 namespace floe::cases
 {
@@ -14,6 +17,15 @@ namespace floe::cases
     std::unique_ptr<dem::System>            system;
     std::unique_ptr<structure::Structure>   structure;
     std::unique_ptr<coupling::CoSimulation> loop;
+    std::optional<dem::Inflow>              inflow;
+
+    /// One step of the loop, then the inflow's feed.
+    void step()
+    {
+      loop->step();
+      if (inflow)
+        inflow->feed(*system);
+    }
 
     /// The wall that stands for the structure.
     const dem::TriangleMeshWall &wall() const { return loop->wall(); }

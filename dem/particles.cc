@@ -29,6 +29,26 @@ namespace floe::dem
   }
 
   void
+  ParticleStore::append(const ParticleStore &other)
+  {
+    const auto extend = [](auto &to, const auto &from) { to.insert(to.end(), from.begin(), from.end()); };
+    extend(position, other.position);
+    extend(velocity, other.velocity);
+    extend(angular_velocity, other.angular_velocity);
+    extend(radius, other.radius);
+    extend(mass, other.mass);
+    extend(inverse_mass, other.inverse_mass);
+    extend(inverse_inertia, other.inverse_inertia);
+    extend(material, other.material);
+    extend(motion, other.motion);
+    force.resize(size(), Vec3::Zero());
+    torque.resize(size(), Vec3::Zero());
+    n_broken_bonds.resize(size(), 0);
+    for (std::size_t k = 0; k < other.size(); ++k)
+      id.push_back(next_id_++);
+  }
+
+  void
   ParticleStore::reorder(const std::vector<std::uint32_t> &new_to_old)
   {
     permute(position, new_to_old);

@@ -31,6 +31,13 @@ namespace floe::dem
     std::size_t add(const Vec3 &position, double radius, double density, std::uint8_t material,
                     const Vec3 &velocity = Vec3::Zero());
 
+    /// Appends copies of @p other's particles (position, velocity, spin, radius, mass, material,
+    /// motion; no force yet, no broken bonds), each with a new permanent id of this store.
+    void append(const ParticleStore &other);
+
+    /// The permanent id the next particle added will get.
+    std::uint32_t next_id() const { return next_id_; }
+
     std::size_t size() const { return position.size(); }
     bool        empty() const { return position.empty(); }
 

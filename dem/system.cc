@@ -5,6 +5,7 @@
 #include "dem/input_error.h"
 
 #include <cmath>
+#include <numeric>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -13,9 +14,6 @@ namespace floe::dem
 {
   namespace
   {
-    /// Below this many particles a loop runs on one thread: waking threads would cost more.
-    constexpr std::int64_t min_particles_for_threads = 4096;
-
     /// The kind of a wall, for the scene check of a checkpoint.
     std::string
     wall_kind(const Wall &wall)
@@ -126,22 +124,56 @@ namespace floe::dem
     initialized_ = true;
   }
 
-  // Bonds form between the pairs of the first neighbour list whose gap is below the formation
-  // tolerance (physics.md section 3); the list's pairs come in increasing first slot, so the
-  // bonds come out sorted as the BondStore requires.
-  void
-  System::form_bonds()
+  // Bonds form between the pairs of the neighbour list whose gap is below the formation
+  // tolerance (physics.md section 3). At set-up (every id) the list's pairs come in increasing
+  // first slot, so the bonds come out sorted as the BondStore requires; later ones are sorted in.
+  std::size_t
+  System::form_bonds(const std::uint32_t first_id)
   {
-    const double tolerance = bond_model_->parameters().formation_gap;
+    const double      tolerance = bond_model_->parameters().formation_gap;
+    const std::size_t n_before  = bonds_.size();
     for (std::uint32_t i = 0; i < particles_.size(); ++i)
       for (std::uint32_t k = neighbours_.pair_begin[i]; k < neighbours_.pair_begin[i + 1]; ++k)
         {
           const std::uint32_t j = neighbours_.partner[k];
+          if (particles_.id[i] < first_id && particles_.id[j] < first_id)
+            continue;
           const double sum_radii = particles_.radius[i] + particles_.radius[j];
           const double gap = (particles_.position[j] - particles_.position[i]).norm() - sum_radii;
           if (gap < tolerance * sum_radii)
             bonds_.add(i, j, particles_, bond_model_->parameters());
         }
+    if (first_id > 0)
+      {
+        std::vector<std::uint32_t> same_slots(particles_.size());
+        std::iota(same_slots.begin(), same_slots.end(), 0u);
+        bonds_.remap(same_slots);
+      }
+    return bonds_.size() - n_before;
+  }
+
+  // The batch joins the store and the search; a second rebuild takes its new bonded pairs out of
+  // the contact search, as at set-up. Two rebuilds per batch: a row of an inflow every few
+  // thousand steps.
+  void
+  System::add_particles(const ParticleStore &batch)
+  {
+    if (!initialized_)
+      throw std::logic_error("System::add_particles() before initialize()");
+    for (std::size_t k = 0; k < batch.size(); ++k)
+      if (batch.material[k] >= materials_.n_materials())
+        throw InputError("an added particle has material " + std::to_string(batch.material[k]) +
+                         ", but the scene defines " + std::to_string(materials_.n_materials()) + " materials");
+    const std::uint32_t first_id = particles_.next_id();
+    particles_.append(batch);
+    n_added_ += batch.size();
+    position_at_build_.resize(particles_.size(), Vec3::Zero());
+    rebuild();
+    if (bond_model_)
+      {
+        n_bonds_added_ += form_bonds(first_id);
+        rebuild();
+      }
   }
 
   void
@@ -462,6 +494,8 @@ namespace floe::dem
       archive(n_steps_);
       archive(n_lost_);
       archive(n_rebuilds_);
+      archive(n_added_);
+      archive(n_bonds_added_);
     });
     archive.section("particles", [&] {
       particles_.archive_state(archive);
@@ -486,7 +520,7 @@ namespace floe::dem
   void
   System::archive_scene(StateArchive &archive)
   {
-    archive.same<std::uint64_t>(particles_.size() + n_lost_, "the number of particles");
+    archive.same<std::uint64_t>(particles_.size() + n_lost_ - n_added_, "the number of particles at the start");
     archive.same<std::uint64_t>(n_bonds_initial_, "the number of bonds formed");
     archive.same<std::uint64_t>(materials_.n_materials(), "the number of materials");
     archive.same(materials_.contact_law(), "the contact law");

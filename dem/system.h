@@ -69,6 +69,9 @@ namespace floe::dem
   class System
   {
   public:
+    /// Below this many particles a loop runs on one thread: waking threads would cost more.
+    static constexpr std::int64_t min_particles_for_threads = 4096;
+
     System(ParticleStore particles, MaterialTable materials, const SystemParameters &parameters);
 
     /// Bonds every pair whose gap is below the model's formation gap (set-up, before initialize()).
@@ -85,6 +88,13 @@ namespace floe::dem
     /// Checks the scene, fixes the time step (refusing an unsafe one), builds the search and
     /// computes the first forces. Throws InputError for a scene that cannot run.
     void initialize();
+
+    /// Adds @p batch's particles to the running scene (an inflow boundary), with new permanent
+    /// ids, and bonds each to the particles it touches (old or new: the gap below the bond
+    /// model's formation gap) as at set-up. Their forces count from the next step. After
+    /// initialize(); they must be of the scene's materials, and as far from the rest as the
+    /// scene's time step allows (the step is not checked again).
+    void add_particles(const ParticleStore &batch);
 
     /// Advances one time step. Throws InstabilityError (step, time, bound) when the state turns
     /// non-finite.
@@ -106,6 +116,8 @@ namespace floe::dem
     std::size_t   n_lost_particles() const { return n_lost_; }
     std::size_t   n_rebuilds() const { return n_rebuilds_; }
     std::size_t   n_bonds_initial() const { return n_bonds_initial_; }
+    std::size_t   n_particles_added() const { return n_added_; }       ///< by add_particles()
+    std::size_t   n_bonds_added() const { return n_bonds_added_; }     ///< by add_particles()
     bool          has_bonds() const { return bond_model_.has_value(); }
 
     Energy energy() const;
@@ -138,7 +150,9 @@ namespace floe::dem
     template <class Law>
     void add_slab_forces(const SlotRange &slab, const LawTable<Law> &contact,
                          std::vector<BrokenBond> &newly_broken);
-    void form_bonds();
+    /// Bonds the touching pairs of the neighbour list with a particle of id >= @p first_id;
+    /// returns how many.
+    std::size_t form_bonds(std::uint32_t first_id = 0);
 
     ParticleStore                    particles_;
     MaterialTable                    materials_;
@@ -163,6 +177,8 @@ namespace floe::dem
     std::size_t   n_lost_    = 0;
     std::size_t   n_rebuilds_ = 0;
     std::size_t   n_bonds_initial_ = 0;
+    std::size_t   n_added_ = 0;
+    std::size_t   n_bonds_added_ = 0;
     bool          initialized_ = false;
   };
 } // namespace floe::dem

@@ -30,6 +30,8 @@ namespace floe::cases
     summary["particles"]                 = system.particles().size();
     summary["bonds_initial"]             = system.n_bonds_initial();
     summary["bonds_broken"]              = system.broken_bonds().size();
+    summary["particles_fed"]             = system.n_particles_added();
+    summary["bonds_fed"]                 = system.n_bonds_added();
     summary["steps"]                     = system.n_steps();
     summary["dt"]                        = system.time_step();
     summary["simulated_time"]            = system.time();

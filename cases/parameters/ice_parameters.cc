@@ -3,6 +3,8 @@
 #include "cases/parameters/entries.h"
 #include "dem/input_error.h"
 
+#include <cmath>
+
 namespace floe::cases
 {
   using dealii::Patterns::Double;
@@ -26,6 +28,15 @@ namespace floe::cases
                       "sheet front to the structure's waterline [m]");
     prm.declare_entry("pusher depth", default_text(d.pusher_depth), Double(0),
                       "back strip driven at the drift speed [m]");
+    prm.declare_entry("window length", default_text(d.window_length), Double(0),
+                      "0: no inflow, the sheet is `length` long; > 0: the sheet is this long (`length` is not used) and "
+                      "an inflow boundary feeds it at its back so that it stays this long, and rubble past the cone is "
+                      "cleared [m]");
+    prm.declare_entry("side boundary", "free", dealii::Patterns::Selection("free|walls|driven"),
+                      "the sheet's sides: free; walls (a basin's, with the ice's friction); driven (strips of the "
+                      "side strip width prescribed at the drift speed)");
+    prm.declare_entry("side strip width", default_text(d.side_strip_width), Double(0),
+                      "width of each driven side strip [m]");
     declare_bonds(prm, d.bonds);
     prm.leave_subsection();
   }
@@ -44,9 +55,19 @@ namespace floe::cases
     drift_speed  = prm.get_double("drift speed");
     initial_gap  = prm.get_double("initial gap");
     pusher_depth = prm.get_double("pusher depth");
+    window_length = prm.get_double("window length");
+    const std::string sides = prm.get("side boundary");
+    side_boundary    = sides == "walls" ? SideBoundary::walls : sides == "driven" ? SideBoundary::driven : SideBoundary::free;
+    side_strip_width = prm.get_double("side strip width");
     parse_bonds(prm, material, bonds);
     prm.leave_subsection();
+    if (window_length > 0.0)
+      dem::require_in_range("Ice/window length (0 for none)", window_length, "m", 4.0 * pusher_depth,
+                            dem::Bound::closed, HUGE_VAL, dem::Bound::open);
     dem::require_in_range("Ice/pusher depth", pusher_depth, "m", particle_diameter, dem::Bound::closed,
-                          0.5 * length, dem::Bound::closed);
+                          0.5 * sheet_length(), dem::Bound::closed);
+    if (side_boundary == SideBoundary::driven)
+      dem::require_in_range("Ice/side strip width", side_strip_width, "m", particle_diameter, dem::Bound::closed,
+                            0.25 * width, dem::Bound::closed);
   }
 } // namespace floe::cases

@@ -1,6 +1,8 @@
 #pragma once
 // The level ice (section "Ice"): an HCP sheet of bonded spheres, its material, its contact with
-// itself, its bonds, and its drift along +x towards the structure.
+// itself, its bonds, its drift along +x towards the structure, and how it is held: at its back
+// by the pusher strip (or fed in through an inflow boundary that keeps a window of fixed
+// length in the domain), at its sides free, by the basin's walls or by strips driven with it.
 #include "dem/bond/parallel_bond.h"
 #include "dem/contact/contact_law.h"
 #include "dem/material.h"
@@ -9,6 +11,14 @@
 
 namespace floe::cases
 {
+  /// How the sheet's sides (y = +-width/2) are held.
+  enum class SideBoundary
+  {
+    free,   ///< nothing holds them (the study's set-up)
+    walls,  ///< a basin's walls: frictional planes the sheet slides along
+    driven, ///< strips of the side strip width prescribed at the drift speed, as more ice would hold them
+  };
+
   struct IceParameters
   {
     double       width             = 0.6;    ///< across the drift (y) [m]
@@ -21,7 +31,15 @@ namespace floe::cases
     double       drift_speed  = 0.1;   ///< [m/s], along +x
     double       initial_gap  = 0.005; ///< sheet front to the structure at the waterline [m]
     double       pusher_depth = 0.025; ///< the back strip driven at the drift speed [m]
+    /// The length of sheet kept in the domain by an inflow boundary at its back [m]; 0: no
+    /// inflow, the sheet is `length` long and its back drifts with it.
+    double       window_length = 0.0;
+    SideBoundary side_boundary    = SideBoundary::free;
+    double       side_strip_width = 0.025; ///< of the driven side strips [m]
     dem::ParallelBondParameters bonds; ///< E and nu are the ice's
+
+    /// The sheet's length at t = 0: the window where there is one, else `length` [m].
+    double sheet_length() const { return window_length > 0.0 ? window_length : length; }
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm);

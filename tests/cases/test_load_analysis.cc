@@ -164,7 +164,7 @@ TEST(LoadProfiles, TheirBinsSumToTheTotalForceAtEveryStepOfAConeRun)
   int                    steps     = 0;
   while (steps < 300 && simulation.system->n_steps() < 20000)
     {
-      simulation.loop->step();
+      simulation.step();
       if (wall.n_contacts() == 0 && steps == 0)
         continue;
       profiles.add_step(wall.triangle_forces(), wall.loaded_triangles());

@@ -1,0 +1,252 @@
+// The inflow boundary of a windowed ice sheet (cases/ice_sheet.h, dem/inflow.h): a sheet fed for
+// many rows is the sheet of the full length, particle for particle and bond for bond, and carries
+// a load to its pusher as that sheet does; a window keeps its particle count within one row's
+// worth over several window lengths of drift, intact and drifting as one; a restart goes on
+// feeding as the uninterrupted run does.
+#include "cases/ice_sheet.h"
+#include "dem/inflow.h"
+#include "dem/system.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+using namespace floe;
+using dem::Vec3;
+
+namespace
+{
+  /// Coarse spheres and a fast drift, so that a row is fed every 2000 steps or so.
+  cases::IceParameters
+  windowed_ice(const double window_length)
+  {
+    cases::IceParameters ice;
+    ice.width             = 0.3;
+    ice.particle_diameter = 0.05;
+    ice.n_layers          = 2;
+    ice.drift_speed       = 1.0;
+    ice.pusher_depth      = 0.11; // 0.01 m off every lattice column: no particle on the release line
+    ice.window_length     = window_length;
+    ice.bonds.youngs_modulus   = ice.material.youngs_modulus;
+    ice.bonds.poisson_ratio    = ice.material.poisson_ratio;
+    ice.bonds.tensile_strength = ice.bonds.shear_strength = 1.0e9; // intact throughout
+    return ice;
+  }
+
+  cases::WaterParameters
+  dry()
+  {
+    cases::WaterParameters water;
+    water.enabled = false;
+    return water;
+  }
+
+  const structure::ConeGeometry cone; // only places the sheet: nothing here reaches it
+
+  /// The dry, weightless DEM of @p ice, dropping particles past @p downstream_x [m] when finite,
+  /// with the time step @p dt [s] (0: the recommended one, which depends on the sheet's size).
+  dem::System
+  ice_system(const cases::IceParameters &ice, const double downstream_x = HUGE_VAL, const double dt = 0.0)
+  {
+    dem::SystemParameters parameters;
+    parameters.gravity   = Vec3::Zero();
+    parameters.time_step = dt;
+    if (std::isfinite(downstream_x))
+      parameters.domain = dem::DomainBox{Vec3(-100.0, -100.0, -100.0), Vec3(downstream_x, 100.0, 100.0)};
+    dem::System system(cases::make_ice_sheet(ice, dry(), cone),
+                       dem::MaterialTable({ice.material}, ice.interaction, ice.contact_law), parameters);
+    system.add_bonds(ice.bonds);
+    system.initialize();
+    return system;
+  }
+
+  dem::Inflow
+  inflow_of(const cases::IceParameters &ice)
+  {
+    return dem::Inflow(cases::ice_inflow(ice, dry(), cone));
+  }
+
+  void
+  run_to(dem::System &system, const dem::Inflow &inflow, const double time)
+  {
+    while (system.time() < time)
+      {
+        system.step();
+        inflow.feed(system);
+      }
+  }
+
+  /// A point rounded to a thousandth of a millimetre, for matching particles between sheets.
+  std::array<long, 3>
+  key(const Vec3 &x)
+  {
+    return {std::lround(x.x() * 1e6), std::lround(x.y() * 1e6), std::lround(x.z() * 1e6)};
+  }
+
+  /// Each bond as the keys of its two centres, shifted by @p shift [m], sorted.
+  std::vector<std::array<long, 6>>
+  bond_keys(const dem::System &system, const Vec3 &shift)
+  {
+    const dem::ParticleStore &p = system.particles();
+    std::vector<std::array<long, 6>> keys;
+    for (std::size_t b = 0; b < system.bonds().size(); ++b)
+      {
+        std::array<long, 3> a = key(p.position[system.bonds().first[b]] + shift);
+        std::array<long, 3> c = key(p.position[system.bonds().second[b]] + shift);
+        if (c < a)
+          std::swap(a, c);
+        keys.push_back({a[0], a[1], a[2], c[0], c[1], c[2]});
+      }
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  }
+
+  /// Each particle's centre key (shifted by @p shift [m]) and whether it is prescribed, sorted.
+  std::vector<std::pair<std::array<long, 3>, bool>>
+  particle_keys(const dem::System &system, const Vec3 &shift)
+  {
+    const dem::ParticleStore &p = system.particles();
+    std::vector<std::pair<std::array<long, 3>, bool>> keys;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      keys.emplace_back(key(p.position[i] + shift), p.motion[i] == dem::Motion::prescribed);
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  }
+
+  /// The sum of the forces on the prescribed particles: what the pusher carries [N].
+  Vec3
+  pusher_load(const dem::System &system)
+  {
+    const dem::ParticleStore &p = system.particles();
+    Vec3 sum = Vec3::Zero();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.motion[i] == dem::Motion::prescribed)
+        sum += p.force[i];
+    return sum;
+  }
+
+  /// A load of @p load [N] in all on the particles of the sheet's front column (of spheres of
+  /// diameter @p d [m]).
+  void
+  push_front(dem::System &system, const Vec3 &load, const double d)
+  {
+    const dem::ParticleStore &p = system.particles();
+    double front = -HUGE_VAL;
+    for (const Vec3 &x : p.position)
+      front = std::max(front, x.x());
+    std::vector<std::uint32_t> ids;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.position[i].x() > front - 0.6 * d)
+        ids.push_back(p.id[i]);
+    for (const std::uint32_t id : ids)
+      system.add_point_load(id, load / ids.size());
+  }
+} // namespace
+
+TEST(Inflow, AFedSheetIsTheSheetOfTheFullLengthAndCarriesItsLoad)
+{
+  const double window = 0.4, d = 0.05;
+  const int    rows   = 10;
+  const cases::IceParameters ice = windowed_ice(window);
+  dem::System                fed = ice_system(ice);
+  const dem::Inflow          inflow = inflow_of(ice);
+  const std::size_t          n0 = fed.particles().size();
+  run_to(fed, inflow, rows * d / ice.drift_speed + 0.5 * fed.time_step());
+  ASSERT_EQ(inflow.n_fed(fed), rows);
+  EXPECT_EQ(fed.particles().size(), n0 + rows * inflow.parameters().batch.size());
+
+  // The fresh sheet: the same front, rows * d longer, moved by the fed sheet's drift.
+  cases::IceParameters full = ice;
+  full.window_length        = window + rows * d;
+  dem::System fresh         = ice_system(full, HUGE_VAL, fed.time_step());
+  const Vec3  drift(ice.drift_speed * fed.time(), 0.0, 0.0);
+  // The fresh sheet's pusher strip is its back pusher depth; the fed sheet's the pusher depth
+  // from the boundary, released at the last feed: the same particles.
+  EXPECT_EQ(particle_keys(fed, Vec3::Zero()), particle_keys(fresh, drift));
+  EXPECT_EQ(bond_keys(fed, Vec3::Zero()), bond_keys(fresh, drift));
+  EXPECT_EQ(fed.bonds().size(), fed.n_bonds_initial() + fed.n_bonds_added());
+
+  // The same load on both fronts reaches both pushers the same (within rounding). Over several
+  // wave transits (c = sqrt(E / rho) = 333 m/s over 0.9 m: 2.7 ms), before the next row is due,
+  // the pusher carries the load on average: the free sheet's momentum stays bounded.
+  const Vec3 load(-10.0, 0.0, 0.0);
+  push_front(fed, load, d);
+  push_front(fresh, load, d);
+  const int steps = 0.9 * d / ice.drift_speed / fed.time_step();
+  Vec3      fed_reaction = Vec3::Zero(), fresh_reaction = Vec3::Zero();
+  for (int n = 0; n < steps; ++n)
+    {
+      fed.step();
+      inflow.feed(fed);
+      fresh.step();
+      fed_reaction += pusher_load(fed) / steps;
+      fresh_reaction += pusher_load(fresh) / steps;
+    }
+  ASSERT_EQ(inflow.n_fed(fed), rows);
+  EXPECT_LT((fed_reaction - fresh_reaction).norm(), 1e-6 * fresh_reaction.norm());
+  EXPECT_NEAR(fed_reaction.x(), load.x(), 0.05 * load.norm());
+}
+
+TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
+{
+  const double window = 0.4, d = 0.05;
+  const cases::IceParameters ice = windowed_ice(window);
+  dem::System                probe = ice_system(ice);
+  double front = -HUGE_VAL;
+  for (const Vec3 &x : probe.particles().position)
+    front = std::max(front, x.x());
+  // The rubble line just past the front: the sheet leaves through it as it is fed.
+  dem::System       system = ice_system(ice, front + 0.01);
+  const dem::Inflow inflow = inflow_of(ice);
+  const std::size_t n0 = system.particles().size(), batch = inflow.parameters().batch.size();
+  std::size_t low = n0, high = n0;
+  const double end = 3.0 * window / ice.drift_speed;
+  while (system.time() < end)
+    {
+      system.step();
+      inflow.feed(system);
+      low  = std::min(low, system.particles().size());
+      high = std::max(high, system.particles().size());
+    }
+  EXPECT_GE(inflow.n_fed(system), 3 * window / d - 1);
+  EXPECT_GE(low + 2 * batch, n0);
+  EXPECT_LE(high, n0 + 2 * batch);
+  EXPECT_GT(system.n_lost_particles(), n0); // the first sheet has gone
+  EXPECT_TRUE(system.broken_bonds().empty());
+  double worst_speed = 0.0, back = HUGE_VAL;
+  for (std::size_t i = 0; i < system.particles().size(); ++i)
+    {
+      worst_speed = std::max(worst_speed, (system.particles().velocity[i] - Vec3(ice.drift_speed, 0, 0)).norm());
+      back        = std::min(back, system.particles().position[i].x());
+    }
+  EXPECT_LT(worst_speed, 1e-9);
+  EXPECT_LT(std::abs(back - inflow.parameters().release_x + ice.pusher_depth), d + 1e-9);
+}
+
+TEST(Inflow, ARestartGoesOnFeedingAsTheUninterruptedRun)
+{
+  const cases::IceParameters ice = windowed_ice(0.4);
+  dem::System                whole = ice_system(ice, 0.0);
+  const dem::Inflow          inflow = inflow_of(ice);
+  const double               middle = 0.123, end = 0.31;
+  run_to(whole, inflow, middle);
+  std::stringstream checkpoint;
+  whole.save_state(checkpoint);
+  run_to(whole, inflow, end);
+
+  dem::System restarted = ice_system(ice, 0.0);
+  restarted.load_state(checkpoint);
+  run_to(restarted, inflow_of(ice), end);
+  ASSERT_EQ(restarted.particles().size(), whole.particles().size());
+  EXPECT_EQ(restarted.n_particles_added(), whole.n_particles_added());
+  EXPECT_EQ(restarted.n_lost_particles(), whole.n_lost_particles());
+  for (std::size_t i = 0; i < whole.particles().size(); ++i)
+    {
+      ASSERT_EQ(restarted.particles().id[i], whole.particles().id[i]);
+      ASSERT_EQ(restarted.particles().position[i], whole.particles().position[i]);
+    }
+}
