@@ -103,14 +103,20 @@ namespace floe::cases
   }
 
   std::vector<dem::PlaneWall::Parameters>
-  ice_side_walls(const IceParameters &ice)
+  ice_side_walls(const IceParameters &ice, const dem::ParticleStore &sheet)
   {
+    double outer_y[2] = {HUGE_VAL, -HUGE_VAL}; // the outermost spheres' surfaces
+    for (std::size_t i = 0; i < sheet.size(); ++i)
+      {
+        outer_y[0] = std::min(outer_y[0], sheet.position[i].y() - sheet.radius[i]);
+        outer_y[1] = std::max(outer_y[1], sheet.position[i].y() + sheet.radius[i]);
+      }
     std::vector<dem::PlaneWall::Parameters> walls;
     for (const double side : {-1.0, 1.0})
       {
         dem::PlaneWall::Parameters wall;
         wall.name        = side < 0.0 ? "side wall y-" : "side wall y+";
-        wall.point       = Vec3(0.0, side * 0.5 * (ice.width + ice.particle_diameter), 0.0);
+        wall.point       = Vec3(0.0, outer_y[side > 0.0], 0.0);
         wall.normal      = Vec3(0.0, -side, 0.0);
         wall.interaction = ice.interaction;
         walls.push_back(wall);

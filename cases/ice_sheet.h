@@ -32,9 +32,9 @@ namespace floe::cases
   dem::InflowParameters ice_inflow(const IceParameters &ice, const WaterParameters &water,
                                    const structure::ConeGeometry &cone);
 
-  /// The basin's walls at the sheet's sides (SideBoundary::walls): planes touching the outer
-  /// spheres at t = 0, facing the sheet, with the ice's restitution and friction.
-  std::vector<dem::PlaneWall::Parameters> ice_side_walls(const IceParameters &ice);
+  /// The basin's walls at the sides of @p sheet (SideBoundary::walls): planes across y touching
+  /// its outermost spheres at t = 0, facing it, with the ice's restitution and friction.
+  std::vector<dem::PlaneWall::Parameters> ice_side_walls(const IceParameters &ice, const dem::ParticleStore &sheet);
 
   /// The DEM's settings for that sheet: the run's time step, the impact speed of the Hertz
   /// limit, and the domain outside which a particle is dropped: the sheet's back to one sheet

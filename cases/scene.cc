@@ -47,7 +47,7 @@ namespace floe::cases
       std::move(vertices), std::move(triangles), structure.model.material, structure.interaction,
       structure.rigid_velocity)));
     if (ice.side_boundary == SideBoundary::walls)
-      for (const dem::PlaneWall::Parameters &wall : ice_side_walls(ice))
+      for (const dem::PlaneWall::Parameters &wall : ice_side_walls(ice, simulation.system->particles()))
         simulation.system->add_wall(dem::PlaneWall(wall));
     simulation.system->initialize();
     if (ice.window_length > 0.0)

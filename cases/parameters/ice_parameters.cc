@@ -66,8 +66,7 @@ namespace floe::cases
                             dem::Bound::closed, HUGE_VAL, dem::Bound::open);
     dem::require_in_range("Ice/pusher depth", pusher_depth, "m", particle_diameter, dem::Bound::closed,
                           0.5 * sheet_length(), dem::Bound::closed);
-    if (side_boundary == SideBoundary::driven)
-      dem::require_in_range("Ice/side strip width", side_strip_width, "m", particle_diameter, dem::Bound::closed,
-                            0.25 * width, dem::Bound::closed);
+    dem::require_in_range("Ice/side strip width", side_strip_width, "m", particle_diameter, dem::Bound::closed,
+                          0.25 * width, dem::Bound::closed);
   }
 } // namespace floe::cases

@@ -5,7 +5,8 @@
 # The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
 # 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
 # structure's state and the coupling window (MODE elastic); or on the rigid cone moving with a
-# prescribed velocity, which the coupling leaves to the DEM (MODE rigid).
+# prescribed velocity, which the coupling leaves to the DEM, the sheet fed by the inflow
+# boundary (three rows) between the basin's side walls (MODE rigid).
 #   restart.sh FLOE SCENE MODE
 set -uo pipefail
 floe=$1
@@ -22,7 +23,8 @@ if [ "$mode" == elastic ]; then
   files=(forces.csv response.csv cracks.csv "${analysis[@]}")
 else
   # The rigid run is fast: long enough that the kill after its first checkpoint comes mid-run.
-  settings+=(--set "Structure/rigid velocity=-0.05, 0, 0" --set "Run/end time=0.2")
+  settings+=(--set "Structure/rigid velocity=-0.05, 0, 0" --set "Run/end time=0.2"
+             --set "Ice/window length=0.15" --set "Ice/side boundary=walls")
   files=(forces.csv cracks.csv "${analysis[@]}")
 fi
 
@@ -52,7 +54,7 @@ for file in "${files[@]}"; do
     failed=1
   fi
 done
-for key in particles bonds_broken steps lost_particles cracks; do
+for key in particles bonds_broken steps lost_particles particles_fed bonds_fed cracks; do
   a=$(jq -c ".$key" "$work/whole/summary.json"); b=$(jq -c ".$key" "$work/killed/summary.json")
   [ "$a" == "$b" ] || { echo "summary $key: $a vs $b"; failed=1; }
 done
@@ -61,11 +63,15 @@ for key in forces analysis; do
   [ "$a" == "$b" ] || { echo "summary $key differs: $a vs $b"; failed=1; }
 done
 jq -e '.forces.Fx.steps > 0' "$work/whole/summary.json" > /dev/null || { echo "the analysis window never opened"; failed=1; }
+if [ "$mode" == rigid ]; then
+  jq -e '.particles_fed > 0 and .bonds_fed > 0' "$work/killed/summary.json" > /dev/null ||
+    { echo "the inflow fed nothing: the restart across it is not tested"; failed=1; }
+fi
 # The wall time of the restarted run's phases adds up to no more than its whole wall time.
 jq -e '(.time_split_s | add) <= .wall_seconds + 0.5' "$work/killed/summary.json" > /dev/null ||
   { echo "the restarted run's phases exceed its wall time: $(jq -c '[.time_split_s, .wall_seconds]' "$work/killed/summary.json")"; failed=1; }
 rows=$(($(wc -l < "$work/whole/forces.csv") - 1))
 broken="bonds broken: $(jq .bonds_broken "$work/whole/summary.json")"
 cracks=$(($(wc -l < "$work/whole/cracks.csv") - 1))
-echo "forces.csv: $rows rows identical; cracks.csv: $cracks rows identical; $broken"
+echo "forces.csv: $rows rows identical; cracks.csv: $cracks rows identical; $broken; particles fed: $(jq .particles_fed "$work/whole/summary.json")"
 exit $failed

@@ -194,7 +194,9 @@ TEST(Inflow, AFedSheetIsTheSheetOfTheFullLengthAndCarriesItsLoad)
 TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
 {
   const double window = 0.4, d = 0.05;
-  const cases::IceParameters ice = windowed_ice(window);
+  cases::IceParameters ice = windowed_ice(window);
+  ice.side_boundary        = cases::SideBoundary::driven; // its strips stay driven as they pass the pusher
+  ice.side_strip_width     = 0.06;
   dem::System                probe = ice_system(ice);
   double front = -HUGE_VAL;
   for (const Vec3 &x : probe.particles().position)
@@ -218,10 +220,15 @@ TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
   EXPECT_GT(system.n_lost_particles(), n0); // the first sheet has gone
   EXPECT_TRUE(system.broken_bonds().empty());
   double worst_speed = 0.0, back = HUGE_VAL;
-  for (std::size_t i = 0; i < system.particles().size(); ++i)
+  const dem::ParticleStore &p = system.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
     {
-      worst_speed = std::max(worst_speed, (system.particles().velocity[i] - Vec3(ice.drift_speed, 0, 0)).norm());
-      back        = std::min(back, system.particles().position[i].x());
+      worst_speed = std::max(worst_speed, (p.velocity[i] - Vec3(ice.drift_speed, 0, 0)).norm());
+      back        = std::min(back, p.position[i].x());
+      const bool strip  = std::abs(p.position[i].y()) > 0.5 * ice.width - ice.side_strip_width;
+      const bool pusher = p.position[i].x() < inflow.parameters().release_x + d;
+      if (strip || !pusher)
+        EXPECT_EQ(p.motion[i], strip ? dem::Motion::prescribed : dem::Motion::free) << p.position[i].transpose();
     }
   EXPECT_LT(worst_speed, 1e-9);
   EXPECT_LT(std::abs(back - inflow.parameters().release_x + ice.pusher_depth), d + 1e-9);

@@ -7,6 +7,7 @@
 #include "cases/scene.h"
 #include "dem/input_error.h"
 #include "dem/lattice.h"
+#include "dem/wall/plane_wall.h"
 #include "dem/water/water.h"
 #include "structure/parameter_error.h"
 
@@ -241,6 +242,59 @@ TEST(IceSheet, AWaterCurrentOfTheDriftLeavesTheIntactSheetWithoutDrag)
   const auto [drag, expected] = drag_along_drift(still);
   EXPECT_LT(drag, 0.0);
   EXPECT_NEAR(drag, expected, 1e-9 * std::abs(expected));
+}
+
+TEST(IceSheet, TheSidesAreHeldByWallsTouchingTheOuterSpheresOrByDrivenStrips)
+{
+  const std::vector<std::string> sheet{"Ice/width=0.2", "Ice/length=0.15"};
+  dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+
+  // Walls: two planes facing the sheet, each touching its outermost spheres with no gap and no
+  // overlap (the rows need not fill the width evenly), so that the sheet starts unloaded; the
+  // structure stays wall 0.
+  std::vector<std::string> walls = sheet;
+  walls.push_back("Ice/side boundary=walls");
+  const cases::Simulation with_walls = read(walls).build(timer);
+  const dem::System      &system     = *with_walls.system;
+  ASSERT_EQ(system.walls().size(), 3u);
+  EXPECT_TRUE(std::holds_alternative<dem::TriangleMeshWall>(system.walls()[0]));
+  for (std::size_t w = 1; w < 3; ++w)
+    {
+      const auto &plane = std::get<dem::PlaneWall>(system.walls()[w]);
+      double      nearest = HUGE_VAL;
+      for (std::size_t i = 0; i < system.particles().size(); ++i)
+        nearest = std::min(nearest, plane.shape().geometry(system.particles().position[i]).distance -
+                                      system.particles().radius[i]);
+      EXPECT_NEAR(nearest, 0.0, 1e-12) << plane.name();
+      EXPECT_NEAR(plane.total_force().norm(), 0.0, 1e-12) << plane.name();
+    }
+
+  // Driven: the strips of the side strip width are prescribed with the back strip, the rest free.
+  std::vector<std::string> driven = sheet;
+  driven.insert(driven.end(), {"Ice/side boundary=driven", "Ice/side strip width=0.03"});
+  const cases::Scene scene = read(driven);
+  const dem::ParticleStore p = cases::make_ice_sheet(scene.ice, scene.water, scene.structure.model.cone);
+  double back = HUGE_VAL;
+  for (const dem::Vec3 &x : p.position)
+    back = std::min(back, x.x());
+  std::size_t in_strips = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      const bool strip = std::abs(p.position[i].y()) > 0.1 - 0.03;
+      const bool pusher = p.position[i].x() < back + scene.ice.pusher_depth - 1e-12;
+      in_strips += strip;
+      EXPECT_EQ(p.motion[i] == dem::Motion::prescribed, strip || pusher) << p.position[i].transpose();
+    }
+  EXPECT_GT(in_strips, 0u);
+  EXPECT_NE(refusal<dem::InputError>("Ice/side strip width=0.001").find("Ice/side strip width"), std::string::npos);
+  EXPECT_NE(refusal<dem::InputError>("Ice/side boundary=periodic").find("side boundary"), std::string::npos);
+}
+
+TEST(IceSheet, AWindowIsRefusedShorterThanFourPusherDepths)
+{
+  const std::string message = refusal<dem::InputError>("Ice/window length=0.05");
+  EXPECT_NE(message.find("Ice/window length"), std::string::npos) << message;
+  EXPECT_NE(message.find("0.1"), std::string::npos) << message;
 }
 
 TEST(SampleTimes, EveryPeriodFromTheFirstWithoutDrift)
