@@ -50,7 +50,8 @@ namespace floe::cases
     stop_signal = 0;
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
-    int status = 0;
+    int         status  = 0;
+    std::string outcome = "done";
     try
       {
         clock_.start();
@@ -61,15 +62,15 @@ namespace floe::cases
             sample();
           }
         if (!reached_end())
-          status = interrupt();
+          status = interrupt(), outcome = "interrupted";
       }
     catch (const dem::InstabilityError &e)
       {
         std::cerr << "floe: the run stopped: " << e.what() << "\nwhat was written so far is kept in "
                   << options_.folder << '\n';
-        status = 3;
+        status = 3, outcome = "unstable";
       }
-    finish(status ? "stopped" : "done");
+    finish(outcome);
     return status;
   }
 
@@ -167,7 +168,7 @@ namespace floe::cases
   void
   Run::finish(const std::string &status)
   {
-    nlohmann::ordered_json summary;
+    nlohmann::ordered_json summary{{"status", status}};
     for (const auto &m : monitors_)
       m->finish(summary);
     write_json(options_.folder / "summary.json", summary);

@@ -1,10 +1,11 @@
 #pragma once
 // One run of a scene, as the method reads: build the simulation; set up the output folder and
 // the monitors (or take them back from a checkpoint); then step and sample until the end time
-// or an interrupt; then finish every monitor and write summary.json. The phases are timed with
-// deal.II's TimerOutput (DEM, mapping, structure, output). An input error stops before anything
-// is written; an unstable run stops with a message and keeps what it wrote; an interrupt (SIGINT,
-// SIGTERM) writes a checkpoint from which `floe run --restart` continues to the same result.
+// or an interrupt; then finish every monitor and write summary.json, whose "status" says how the
+// run ended (done, interrupted or unstable). The phases are timed with deal.II's TimerOutput
+// (DEM, mapping, structure, output). An input error stops before anything is written; an
+// unstable run stops with a message and keeps what it wrote; an interrupt (SIGINT, SIGTERM)
+// writes a checkpoint from which `floe run --restart` continues to the same result.
 #include "cases/monitor.h"
 #include "cases/monitors/checkpoints.h"
 #include "cases/run_clock.h"

@@ -19,7 +19,8 @@ namespace floe::cases
 
     void finish(nlohmann::ordered_json &summary) override;
 
-    /// The closing lines of a run whose summary is @p summary; @p status: "done" or "stopped".
+    /// The closing lines of a run whose summary is @p summary; @p status: "done", "interrupted"
+    /// or "unstable".
     static void print(const nlohmann::ordered_json &summary, const std::string &status, const std::string &folder);
 
   private:
