@@ -3,6 +3,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <stdexcept>
 
 extern char **environ;
@@ -16,6 +17,7 @@ namespace floe::cases
     for (std::string &a : arguments)
       argv.push_back(a.data());
     argv.push_back(nullptr);
+    std::fflush(nullptr); // what this program printed comes before what the other prints
     pid_t pid = 0;
     if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
       throw std::runtime_error("cannot start '" + arguments[0] + "'");
