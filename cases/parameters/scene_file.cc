@@ -60,6 +60,19 @@ namespace floe::cases
       return message;
     }
 
+    /// The subsections and the key of "section/subsection/key".
+    std::pair<std::vector<std::string>, std::string>
+    split_path(std::string path)
+    {
+      std::vector<std::string> sections;
+      for (auto slash = path.find('/'); slash != std::string::npos; slash = path.find('/'))
+        {
+          sections.push_back(path.substr(0, slash));
+          path = path.substr(slash + 1);
+        }
+      return {sections, path};
+    }
+
     /// Sets "section/subsection/key=value" in @p prm.
     void
     apply_override(dealii::ParameterHandler &prm, const std::string &o)
@@ -67,27 +80,28 @@ namespace floe::cases
       const auto equal = o.find('=');
       if (equal == std::string::npos)
         throw dem::InputError("override '" + o + "' is not of the form section/key=value");
-      std::string       path  = o.substr(0, equal);
-      const std::string value = o.substr(equal + 1);
-      unsigned int      depth = 0;
-      for (auto slash = path.find('/'); slash != std::string::npos; slash = path.find('/'))
-        {
-          prm.enter_subsection(path.substr(0, slash));
-          path = path.substr(slash + 1);
-          ++depth;
-        }
+      const auto [sections, key] = split_path(o.substr(0, equal));
+      for (const std::string &section : sections)
+        prm.enter_subsection(section);
       try
         {
-          prm.set(path, value);
+          prm.set(key, o.substr(equal + 1));
         }
       catch (const std::exception &e)
         {
           throw dem::InputError(with_moves("override '" + o + "': " + what_deal_ii_says(e)));
         }
-      for (; depth > 0; --depth)
+      for (std::size_t depth = 0; depth < sections.size(); ++depth)
         prm.leave_subsection();
     }
   } // namespace
+
+  std::string
+  entry_text(const dealii::ParameterHandler &prm, const std::string &path)
+  {
+    const auto [sections, key] = split_path(path);
+    return prm.get(sections, key);
+  }
 
   void
   read_scene_file(dealii::ParameterHandler &prm, const std::string &file, const std::vector<std::string> &overrides,

@@ -14,4 +14,7 @@ namespace floe::cases
   /// asks which kind of scene it is). Throws dem::InputError naming the file or the override.
   void read_scene_file(dealii::ParameterHandler &prm, const std::string &file,
                        const std::vector<std::string> &overrides, bool skip_undeclared = false);
+
+  /// The value of the declared entry at @p path ("section/subsection/key") of @p prm, as text.
+  std::string entry_text(const dealii::ParameterHandler &prm, const std::string &path);
 } // namespace floe::cases
