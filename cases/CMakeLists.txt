@@ -10,12 +10,13 @@ file(GLOB FLOE_CASES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc
 list(FILTER FLOE_CASES_SOURCES EXCLUDE REGEX "/main\\.cc$")
 add_library(floe_cases ${FLOE_CASES_SOURCES})
 target_include_directories(floe_cases PUBLIC ${PROJECT_SOURCE_DIR} ${DEAL_II_INCLUDE_DIRS})
-# The report's and the bending test's figures: Debian's python3 (with python3-matplotlib) before
-# any other on the path.
+# The report's, the sweep's and the bending test's figures: Debian's python3 (with
+# python3-matplotlib) before any other on the path.
 find_program(FLOE_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(FLOE_PYTHON NAMES python3 REQUIRED)
 target_compile_definitions(floe_cases PRIVATE FLOE_VERSION="${PROJECT_VERSION}" FLOE_PYTHON="${FLOE_PYTHON}"
                            FLOE_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/floe_report.py"
+                           FLOE_SWEEP_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/report/floe_sweep.py"
                            FLOE_PLOT_BENDING_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bending/plot_bending.py")
 target_link_libraries(floe_cases PUBLIC floe_coupling floe_dem_vtk nlohmann_json::nlohmann_json PkgConfig::FFTW3
                       ${DEAL_II_LIBRARIES_RELEASE})

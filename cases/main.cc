@@ -6,18 +6,21 @@
 //   floe check SCENE.prm [--set section/key=value ...]
 //   floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T] [--set ...] [-o DIR]
 //   floe report DIR [DIR ...] [-o DIR]
+//   floe sweep SCENE.prm --vary "section/key=v1,v2,..." [--vary ...] [--grid] [--reference K]
+//              [--set section/key=value ...] [-o DIR]
 // A scene's top-level entry `scene` says its kind: cone (the default) or four-point bending
 // (cases/bending/bending_command.h).
 //
 // Exit status: 0 done; 1 an error of the program or the machine (a file that cannot be
 // written); 2 an input error (nothing written); 3 the run became unstable (what it wrote is
 // kept); 4 a calibration that did not converge; 128 + the signal when interrupted (a checkpoint
-// written).
+// written). A sweep exits with its first member's status that is not 0 (cases/sweep.h).
 #include "cases/bending/bending_command.h"
 #include "cases/command_line.h"
 #include "cases/parameters/scene_kind.h"
 #include "cases/report.h"
 #include "cases/run.h"
+#include "cases/sweep.h"
 #include "dem/input_error.h"
 #include "structure/parameter_error.h"
 
@@ -57,7 +60,8 @@ main(int argc, char **argv)
     {
       if (argc >= 2 && std::string(argv[1]) == "report")
         return cases::write_reports(argc - 2, argv + 2);
-      return check_or_run(cases::parse_command_line(argc, argv));
+      const cases::CommandLine c = cases::parse_command_line(argc, argv);
+      return c.command == "sweep" ? cases::run_sweep(c) : check_or_run(c);
     }
   catch (const std::exception &e)
     {
