@@ -16,6 +16,9 @@ add_test(NAME cases.TheReportRendersFromAShortRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_renders.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm
                  --set "Run/end time=0.12")
 set_tests_properties(cases.TheReportRendersFromAShortRun PROPERTIES LABELS fast TIMEOUT 600)
+add_test(NAME cases.TheSweepTablesEachMembersSummary
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
+set_tests_properties(cases.TheSweepTablesEachMembersSummary PROPERTIES LABELS fast TIMEOUT 600)
 add_test(NAME cases.DefaultSceneBreaksTheIceWithCroasdaleLoads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_scene_loads.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
 set_tests_properties(cases.DefaultSceneBreaksTheIceWithCroasdaleLoads PROPERTIES LABELS long TIMEOUT 1800)
