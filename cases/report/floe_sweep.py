@@ -106,13 +106,14 @@ def quantity_columns(member, reference, same_run, quantity):
     error against the reference with its uncertainty and, for the forces, against the study."""
     name, _, unit, component, _ = quantity
     x = member.estimate(quantity)
-    error, error_uncertainty = relative_error(x, reference.estimate(quantity), same_run)
+    columns = {f"{name}_{unit}": part(x, "value")}
     if component:
-        columns = {f"{name}_{unit}": part(x, "value"), f"{name}_uncertainty_{unit}": part(x, "uncertainty")}
+        columns[f"{name}_uncertainty_{unit}"] = part(x, "uncertainty")
     else:
-        resolution = get(member.run.summary, "analysis", "spectra", "resolution_Hz") if member.run else None
-        columns = {f"{name}_{unit}": part(x, "value"), f"{name}_resolution_{unit}": resolution if x else None}
-    columns[f"{name}_error"], columns[f"{name}_error_uncertainty"] = error, error_uncertainty
+        columns[f"{name}_resolution_{unit}"] = get(member.run.summary, "analysis", "spectra", "resolution_Hz") if x \
+            else None
+    columns[f"{name}_error"], columns[f"{name}_error_uncertainty"] = relative_error(
+        x, reference.estimate(quantity), same_run)
     if component:
         columns[f"{name}_vs_study"], columns[f"{name}_vs_study_uncertainty"] = versus_study(
             x, member.study_value(quantity))
