@@ -128,7 +128,8 @@ namespace floe::cases
   ice_system_parameters(const RunParameters &run, const IceParameters &ice, const structure::ConeGeometry &cone)
   {
     dem::SystemParameters parameters;
-    parameters.time_step        = run.time_step;
+    parameters.time_step          = run.time_step;
+    parameters.time_step_fraction = run.time_step_fraction;
     parameters.max_impact_speed = std::max(min_impact_speed, impact_speed_per_drift_speed * ice.drift_speed);
     const double back = sheet_back(ice, cone);
     const double downstream = ice.window_length > 0.0 ? 0.0 : ice.length;

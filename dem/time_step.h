@@ -41,7 +41,6 @@ namespace floe::dem
     std::string binding;        ///< which limit sets the bound
 
     /// The step used when the scene does not give one [s].
-    double recommended() const { return default_step_fraction * bound; }
 
     /// Throws InputError, giving every limit and the bound, when @p dt exceeds the bound.
     void check(double dt) const;

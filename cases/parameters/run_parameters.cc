@@ -14,7 +14,10 @@ namespace floe::cases
     const RunParameters d;
     prm.enter_subsection("Run");
     prm.declare_entry("end time", default_text(d.end_time), Double(0), "simulated time [s]");
-    prm.declare_entry("time step", default_text(d.time_step), Double(0), "[s]; 0 picks the recommended step");
+    prm.declare_entry("time step", default_text(d.time_step), Double(0),
+                      "[s]; 0: the time step fraction of the stable bound (floe check prints the bound and its limits)");
+    prm.declare_entry("time step fraction", default_text(d.time_step_fraction), Double(0, 1),
+                      "the step as a fraction of the stable bound, where time step is 0 [-]");
     prm.declare_entry("frame interval", default_text(d.frame_interval), Double(0), "between VTK frames [s]");
     prm.declare_entry("force interval", default_text(d.force_interval), Double(0),
                       "between rows of forces.csv and response.csv [s]");
@@ -32,6 +35,7 @@ namespace floe::cases
     prm.enter_subsection("Run");
     end_time            = prm.get_double("end time");
     time_step           = prm.get_double("time step");
+    time_step_fraction  = prm.get_double("time step fraction");
     frame_interval      = prm.get_double("frame interval");
     force_interval      = prm.get_double("force interval");
     progress_interval   = prm.get_double("progress interval");
@@ -39,6 +43,8 @@ namespace floe::cases
     threads             = prm.get_integer("threads");
     prm.leave_subsection();
     dem::require_positive("Run/end time", end_time, "s");
+    dem::require_in_range("Run/time step fraction", time_step_fraction, "", 0.0, dem::Bound::open, 1.0,
+                          dem::Bound::closed);
     dem::require_positive("Run/frame interval", frame_interval, "s");
     dem::require_positive("Run/force interval", force_interval, "s");
   }

@@ -1,6 +1,8 @@
 #pragma once
 // Run control (section "Run"): how long, which step, how often each output is written, and on
 // how many threads.
+#include "dem/time_step.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 namespace floe::cases
@@ -8,7 +10,8 @@ namespace floe::cases
   struct RunParameters
   {
     double       end_time            = 0.5;  ///< simulated time [s]
-    double       time_step           = 0.0;  ///< [s]; 0 picks the recommended step
+    double       time_step           = 0.0;  ///< [s]; 0: the time step fraction of the stable bound
+    double       time_step_fraction  = dem::default_step_fraction; ///< of the stable bound [-]
     double       frame_interval      = 0.02; ///< between VTK frames [s]
     double       force_interval      = 2e-4; ///< between rows of forces.csv and response.csv [s]
     double       progress_interval   = 10.0; ///< wall time between progress lines [s]

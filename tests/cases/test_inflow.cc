@@ -228,7 +228,9 @@ TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
       const bool strip  = std::abs(p.position[i].y()) > 0.5 * ice.width - ice.side_strip_width;
       const bool pusher = p.position[i].x() < inflow.parameters().release_x + d;
       if (strip || !pusher)
-        EXPECT_EQ(p.motion[i], strip ? dem::Motion::prescribed : dem::Motion::free) << p.position[i].transpose();
+        {
+          EXPECT_EQ(p.motion[i], strip ? dem::Motion::prescribed : dem::Motion::free) << p.position[i].transpose();
+        }
     }
   EXPECT_LT(worst_speed, 1e-9);
   EXPECT_LT(std::abs(back - inflow.parameters().release_x + ice.pusher_depth), d + 1e-9);

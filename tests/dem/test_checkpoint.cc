@@ -194,7 +194,7 @@ TEST(Checkpoint, CheckpointOfAnotherSceneIsRefused)
   run(small, 10);
   System large = scene(6);
   EXPECT_EQ(load_error(large, checkpoint_of(small)),
-            "the checkpoint is of another scene: the number of particles is 80 in the "
+            "the checkpoint is of another scene: the number of particles at the start is 80 in the "
             "checkpoint, 96 in this scene");
   // Nothing changed: the system still takes its own kind of checkpoint.
   EXPECT_EQ(large.n_steps(), 0u);
