@@ -290,6 +290,21 @@ TEST(IceSheet, TheSidesAreHeldByWallsTouchingTheOuterSpheresOrByDrivenStrips)
   EXPECT_NE(refusal<dem::InputError>("Ice/side boundary=periodic").find("side boundary"), std::string::npos);
 }
 
+TEST(SceneParameters, TheTimeStepIsTheFractionOfTheStableBoundAskedFor)
+{
+  dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+  for (const double fraction : {0.25, 0.8, 1.0})
+    {
+      const cases::Scene scene = read({"Ice/width=0.1", "Ice/length=0.1", "Run/time step fraction=" + std::to_string(fraction)});
+      const cases::Simulation simulation = scene.build(timer);
+      const dem::System      &system     = *simulation.system;
+      EXPECT_DOUBLE_EQ(system.time_step(), fraction * system.time_step_limits().bound);
+    }
+  for (const std::string fraction : {"0", "1.5"})
+    EXPECT_NE(refusal<dem::InputError>("Run/time step fraction=" + fraction).find("time step fraction"),
+              std::string::npos);
+}
+
 TEST(IceSheet, AWindowIsRefusedShorterThanFourPusherDepths)
 {
   const std::string message = refusal<dem::InputError>("Ice/window length=0.05");
