@@ -254,7 +254,8 @@ TEST(IceSheet, TheSidesAreHeldByWallsTouchingTheOuterSpheresOrByDrivenStrips)
   // structure stays wall 0.
   std::vector<std::string> walls = sheet;
   walls.push_back("Ice/side boundary=walls");
-  const cases::Simulation with_walls = read(walls).build(timer);
+  const cases::Scene      walled     = read(walls);
+  const cases::Simulation with_walls = walled.build(timer);
   const dem::System      &system     = *with_walls.system;
   ASSERT_EQ(system.walls().size(), 3u);
   EXPECT_TRUE(std::holds_alternative<dem::TriangleMeshWall>(system.walls()[0]));
