@@ -4,7 +4,9 @@
 # per value, and sweep.csv one row per folder whose Fx mean and wall time are that folder's
 # summary.json values exactly (the table copies them, it does not recompute them); the reference
 # row's errors are zero and the other row's Fx mean and std errors are not (a 22 % longer step
-# changes the loads); the same sweep given again reruns no member (each finished).
+# changes the loads); the same sweep given again reruns no member (each finished). A SIGTERM to
+# the sweep alone (as a scheduler sends it) reaches its running member, which writes its
+# checkpoint: the sweep exits with 143, and given again it continues the member to its end.
 #   sweep.sh FLOE SCENE
 set -uo pipefail
 floe=$1
@@ -58,5 +60,26 @@ walls=$(jq -s -c 'map(.wall_seconds)' "$work"/sweep/*/summary.json)
   { echo "the sweep given again reran a member:"; cat "$work/again.log"; failed=1; }
 [ "$(jq -s -c 'map(.wall_seconds)' "$work"/sweep/*/summary.json)" = "$walls" ] ||
   { echo "a member's summary.json changed when the sweep was given again"; failed=1; }
+interrupted=(sweep "$scene" --vary "Run/time step=5e-6" "${settings[@]}" --set "Run/checkpoint interval=0.005"
+             -o "$work/interrupted")
+"$floe" "${interrupted[@]}" > "$work/interrupted.log" 2>&1 &
+pid=$!
+member="$work/interrupted/Run_time_step=5e-6"
+for _ in $(seq 600); do
+  [ -f "$member/checkpoint.bin" ] && break
+  sleep 0.1
+done
+kill -TERM "$pid"
+wait "$pid"
+status=$?
+if [ "$status" -ne 143 ]; then
+  echo "the interrupted sweep exited with $status, not 143"; cat "$work/interrupted.log"; failed=1
+elif [ "$(jq -r .status "$member/summary.json")" != interrupted ]; then
+  echo "the interrupted member's summary says $(jq -r .status "$member/summary.json")"; failed=1
+else
+  "$floe" "${interrupted[@]}" > "$work/resumed.log" 2>&1 || { echo "the resumed sweep failed"; cat "$work/resumed.log"; failed=1; }
+  grep -q -- "--restart" "$work/resumed.log" || { echo "the resumed sweep did not restart its member"; failed=1; }
+  [ "$(jq -r .status "$member/summary.json")" = done ] || { echo "the resumed member did not finish"; failed=1; }
+fi
 echo "rows: $(jq -c 'map({folder: (.folder | split("/") | last), Fx_mean_N, Fx_mean_error, wall_s})' <<< "$rows")"
 exit $failed
