@@ -132,10 +132,10 @@ namespace floe::cases
     parameters.time_step_fraction = run.time_step_fraction;
     parameters.max_impact_speed = std::max(min_impact_speed, impact_speed_per_drift_speed * ice.drift_speed);
     const double back = sheet_back(ice, cone);
-    const double downstream = ice.window_length > 0.0 ? 0.0 : ice.length;
+    const double downstream = ice.window_length > 0.0 ? ice.rubble_clearance : ice.length + domain_margin;
     parameters.domain = dem::DomainBox{
       Vec3(back - domain_margin, -0.5 * ice.width - domain_margin, -cone.shaft_depth - domain_margin),
-      Vec3(cone.centre.x() + 0.5 * cone.waterline_diameter + downstream + domain_margin,
+      Vec3(cone.centre.x() + 0.5 * cone.waterline_diameter + downstream,
            0.5 * ice.width + domain_margin, cone.height_above_waterline + domain_margin)};
     return parameters;
   }

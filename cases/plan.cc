@@ -67,7 +67,7 @@ namespace floe::cases
         {
           const dem::InflowParameters &inflow = simulation.inflow->parameters();
           std::printf("; back: an inflow boundary feeding a row of %zu particles every %.4g s (the window stays "
-                      "%.4g m long; particles past x = %.4g m, downstream of the cone, are cleared)",
+                      "%.4g m long; particles past x = %.4g m, the rubble clearance downstream of the cone's back, are cleared)",
                       inflow.batch.size(), inflow.period / inflow.drift_speed, ice.window_length,
                       ice_system_parameters(scene.run, ice, scene.structure.model.cone).domain->upper.x());
         }

@@ -32,6 +32,9 @@ namespace floe::cases
                       "0: no inflow, the sheet is `length` long; > 0: the sheet is this long (`length` is not used) and "
                       "an inflow boundary feeds it at its back so that it stays this long, and rubble past the cone is "
                       "cleared [m]");
+    prm.declare_entry("rubble clearance", default_text(d.rubble_clearance), Double(0),
+                      "with a window: particles (rubble, and the sheet passing beside the cone) this far "
+                      "downstream of the cone's back are cleared [m]");
     prm.declare_entry("side boundary", "free", dealii::Patterns::Selection("free|walls|driven"),
                       "the sheet's sides: free; walls (a basin's, with the ice's friction); driven (strips of the "
                       "side strip width prescribed at the drift speed)");
@@ -56,6 +59,7 @@ namespace floe::cases
     initial_gap  = prm.get_double("initial gap");
     pusher_depth = prm.get_double("pusher depth");
     window_length = prm.get_double("window length");
+    rubble_clearance = prm.get_double("rubble clearance");
     const std::string sides = prm.get("side boundary");
     side_boundary    = sides == "walls" ? SideBoundary::walls : sides == "driven" ? SideBoundary::driven : SideBoundary::free;
     side_strip_width = prm.get_double("side strip width");

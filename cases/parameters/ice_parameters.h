@@ -34,6 +34,8 @@ namespace floe::cases
     /// The length of sheet kept in the domain by an inflow boundary at its back [m]; 0: no
     /// inflow, the sheet is `length` long and its back drifts with it.
     double       window_length = 0.0;
+    /// With a window: particles this far past the cone's back (downstream, x) are cleared [m].
+    double       rubble_clearance = 0.5;
     SideBoundary side_boundary    = SideBoundary::free;
     double       side_strip_width = 0.025; ///< of the driven side strips [m]
     dem::ParallelBondParameters bonds; ///< E and nu are the ice's
