@@ -68,7 +68,7 @@ namespace floe::cases
         particles.velocity[i] = Vec3(ice.drift_speed, 0.0, 0.0);
         if (particles.position[i].x() < sheet.origin.x() + ice.pusher_depth ||
             in_side_strip(ice, particles.position[i].y()))
-          particles.motion[i] = dem::Motion::prescribed;
+          particles.motion[i] = ice.pusher_motion;
       }
     return particles;
   }
@@ -92,7 +92,7 @@ namespace floe::cases
       {
         const std::size_t k = inflow.batch.add(sheet.position[i] - Vec3(d, 0.0, 0.0), sheet.radius[i],
                                                ice.material.density, sheet.material[i], sheet.velocity[i]);
-        inflow.batch.motion[k] = dem::Motion::prescribed;
+        inflow.batch.motion[k] = ice.pusher_motion;
       }
     inflow.drift_speed     = ice.drift_speed;
     inflow.period          = d;

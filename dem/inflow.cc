@@ -28,8 +28,8 @@ namespace floe::dem
   {
     parameters_.check();
     for (const Motion m : parameters_.batch.motion)
-      if (m != Motion::prescribed)
-        throw std::logic_error("Inflow: the batch's particles must be prescribed (the pusher strip)");
+      if (m == Motion::free)
+        throw std::logic_error("Inflow: the batch's particles must be driven (the pusher strip)");
   }
 
   std::size_t
@@ -61,7 +61,7 @@ namespace floe::dem
   {
     ParticleStore &particles = system.particles();
     for (std::size_t i = 0; i < particles.size(); ++i)
-      if (particles.motion[i] == Motion::prescribed && particles.position[i].x() > parameters_.release_x &&
+      if (particles.motion[i] != Motion::free && particles.position[i].x() > parameters_.release_x &&
           std::abs(particles.position[i].y()) <= parameters_.held_half_width)
         particles.motion[i] = Motion::free;
   }

@@ -5,10 +5,10 @@
 // for every row). When the sheet has drifted (k + 1) p, its k-th copy is added, shifted by the
 // drift so far less k p: exactly where the lattice continues, touching the back row, and bonded
 // to it by System::add_particles() as the sheet's own bonds were formed. The batch's particles
-// are prescribed (the pusher strip); at each feed the prescribed particles that have crossed the
-// release line become free, so that the pusher strip stays at the boundary instead of drifting
+// are driven (the pusher strip, prescribed or pushed); at each feed the driven particles that
+// have crossed the release line become free, so that the pusher strip stays at the boundary instead of drifting
 // with the sheet. Particles outside the held band across the drift (driven side strips) stay
-// prescribed. The number fed follows from the system's count of added particles, so a restarted
+// driven. The number fed follows from the system's count of added particles, so a restarted
 // run goes on feeding where the checkpoint left it, with no state of its own.
 #include "dem/particles.h"
 #include "dem/system.h"
@@ -17,10 +17,10 @@ namespace floe::dem
 {
   struct InflowParameters
   {
-    ParticleStore batch;              ///< one period behind the sheet's back, at t = 0; prescribed
+    ParticleStore batch;              ///< one period behind the sheet's back, at t = 0; driven (not free)
     double drift_speed      = 0.0;    ///< v [m/s], along +x
     double period           = 0.0;    ///< p, the lattice's period along x [m]
-    double release_x        = 0.0;    ///< prescribed particles past this x [m] become free
+    double release_x        = 0.0;    ///< driven particles past this x [m] become free
     double held_half_width  = HUGE_VAL; ///< ... unless |y| exceeds this [m] (driven side strips)
 
     /// Throws InputError naming the parameter on an empty batch, a non-positive speed or period.

@@ -13,11 +13,14 @@ namespace floe::dem
 {
   class StateArchive;
 
-  /// How a particle moves: by Newton's laws, or with a prescribed velocity (a pusher row).
+  /// How a particle moves: by Newton's laws, with a prescribed velocity (a clamped pusher row),
+  /// or with its velocity along x prescribed and the rest (heave, sway, spin) by Newton's laws
+  /// (a floating pusher row: it drives the drift without holding the sheet's bending).
   enum class Motion : std::int8_t
   {
     free       = 0,
     prescribed = 1,
+    pushed     = 2,
   };
 
   /// Marks a slot that no longer exists in a remapping (a dropped particle).

@@ -14,6 +14,19 @@ namespace floe::dem
 {
   namespace
   {
+    /// v += dt/2 a and w += dt/2 alpha of particle @p i as its motion allows.
+    inline void
+    half_kick(ParticleStore &p, const std::int64_t i, const double half_dt)
+    {
+      if (p.motion[i] == Motion::prescribed)
+        return;
+      const double pushed_speed = p.velocity[i].x();
+      p.velocity[i] += (half_dt * p.inverse_mass[i]) * p.force[i];
+      p.angular_velocity[i] += (half_dt * p.inverse_inertia[i]) * p.torque[i];
+      if (p.motion[i] == Motion::pushed)
+        p.velocity[i].x() = pushed_speed;
+    }
+
     /// The kind of a wall, for the scene check of a checkpoint.
     std::string
     wall_kind(const Wall &wall)
@@ -192,7 +205,7 @@ namespace floe::dem
   }
 
   // Velocity Verlet, first half (physics.md section 1): v += dt/2 a, w += dt/2 alpha, x += dt v.
-  // Prescribed particles keep their velocity. The same pass measures the largest displacement
+  // Prescribed particles keep their velocity, pushed ones its x component. The same pass measures the largest displacement
   // since the last rebuild and catches a state that is no longer finite.
   void
   System::kick_and_drift()
@@ -206,11 +219,7 @@ namespace floe::dem
   if (n >= min_particles_for_threads)
     for (std::int64_t i = 0; i < n; ++i)
       {
-        if (p.motion[i] == Motion::free)
-          {
-            p.velocity[i] += (half_dt * p.inverse_mass[i]) * p.force[i];
-            p.angular_velocity[i] += (half_dt * p.inverse_inertia[i]) * p.torque[i];
-          }
+        half_kick(p, i, half_dt);
         p.position[i] += dt_ * p.velocity[i];
         const double squared = (p.position[i] - position_at_build_[i]).squaredNorm();
         n_non_finite += !std::isfinite(squared);
@@ -237,11 +246,7 @@ namespace floe::dem
     const std::int64_t n = p.size();
 #pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
     for (std::int64_t i = 0; i < n; ++i)
-      if (p.motion[i] == Motion::free)
-        {
-          p.velocity[i] += (half_dt * p.inverse_mass[i]) * p.force[i];
-          p.angular_velocity[i] += (half_dt * p.inverse_inertia[i]) * p.torque[i];
-        }
+      half_kick(p, i, half_dt);
   }
 
   bool

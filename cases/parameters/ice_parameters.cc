@@ -28,6 +28,10 @@ namespace floe::cases
                       "sheet front to the structure's waterline [m]");
     prm.declare_entry("pusher depth", default_text(d.pusher_depth), Double(0),
                       "back strip driven at the drift speed [m]");
+    prm.declare_entry("pusher", "clamped", dealii::Patterns::Selection("clamped|floating"),
+                      "how the pusher strip (and driven side strips) move: clamped, every component of the "
+                      "velocity prescribed (the study's); floating, only the drift along x, heave, sway and spin "
+                      "free, as the field's ice is held");
     prm.declare_entry("window length", default_text(d.window_length), Double(0),
                       "0: no inflow, the sheet is `length` long; > 0: the sheet is this long (`length` is not used) and "
                       "an inflow boundary feeds it at its back so that it stays this long, and rubble past the cone is "
@@ -58,6 +62,7 @@ namespace floe::cases
     drift_speed  = prm.get_double("drift speed");
     initial_gap  = prm.get_double("initial gap");
     pusher_depth = prm.get_double("pusher depth");
+    pusher_motion = prm.get("pusher") == "floating" ? dem::Motion::pushed : dem::Motion::prescribed;
     window_length = prm.get_double("window length");
     rubble_clearance = prm.get_double("rubble clearance");
     const std::string sides = prm.get("side boundary");

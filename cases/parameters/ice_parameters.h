@@ -6,6 +6,7 @@
 #include "dem/bond/parallel_bond.h"
 #include "dem/contact/contact_law.h"
 #include "dem/material.h"
+#include "dem/particles.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -31,6 +32,9 @@ namespace floe::cases
     double       drift_speed  = 0.1;   ///< [m/s], along +x
     double       initial_gap  = 0.005; ///< sheet front to the structure at the waterline [m]
     double       pusher_depth = 0.025; ///< the back strip driven at the drift speed [m]
+    /// How the pusher strip and driven side strips are driven: clamped (prescribed in every
+    /// component, the study's) or floating (only the drift, along x; heave, sway and spin free).
+    dem::Motion  pusher_motion = dem::Motion::prescribed;
     /// The length of sheet kept in the domain by an inflow boundary at its back [m]; 0: no
     /// inflow, the sheet is `length` long and its back drifts with it.
     double       window_length = 0.0;

@@ -2,7 +2,7 @@
 // many rows is the sheet of the full length, particle for particle and bond for bond, and carries
 // a load to its pusher as that sheet does; a window keeps its particle count within one row's
 // worth over several window lengths of drift, intact and drifting as one; a restart goes on
-// feeding as the uninterrupted run does.
+// feeding as the uninterrupted run does (with a floating pusher).
 #include "cases/ice_sheet.h"
 #include "dem/inflow.h"
 #include "dem/system.h"
@@ -238,7 +238,8 @@ TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
 
 TEST(Inflow, ARestartGoesOnFeedingAsTheUninterruptedRun)
 {
-  const cases::IceParameters ice = windowed_ice(0.4);
+  cases::IceParameters ice = windowed_ice(0.4);
+  ice.pusher_motion        = dem::Motion::pushed; // a floating pusher, released as a clamped one
   dem::System                whole = ice_system(ice, 0.0);
   const dem::Inflow          inflow = inflow_of(ice);
   const double               middle = 0.123, end = 0.31;
@@ -253,9 +254,14 @@ TEST(Inflow, ARestartGoesOnFeedingAsTheUninterruptedRun)
   ASSERT_EQ(restarted.particles().size(), whole.particles().size());
   EXPECT_EQ(restarted.n_particles_added(), whole.n_particles_added());
   EXPECT_EQ(restarted.n_lost_particles(), whole.n_lost_particles());
+  std::size_t driven = 0;
   for (std::size_t i = 0; i < whole.particles().size(); ++i)
     {
       ASSERT_EQ(restarted.particles().id[i], whole.particles().id[i]);
       ASSERT_EQ(restarted.particles().position[i], whole.particles().position[i]);
+      ASSERT_EQ(restarted.particles().motion[i], whole.particles().motion[i]);
+      driven += whole.particles().motion[i] == dem::Motion::pushed;
     }
+  EXPECT_GT(driven, 0u);
+  EXPECT_LT(driven, whole.particles().size() / 2); // the pusher strip only: the rest released
 }

@@ -287,6 +287,13 @@ TEST(IceSheet, TheSidesAreHeldByWallsTouchingTheOuterSpheresOrByDrivenStrips)
       EXPECT_EQ(p.motion[i] == dem::Motion::prescribed, strip || pusher) << p.position[i].transpose();
     }
   EXPECT_GT(in_strips, 0u);
+  // A floating pusher drives the same particles, along the drift only.
+  driven.push_back("Ice/pusher=floating");
+  const cases::Scene       floating = read(driven);
+  const dem::ParticleStore q = cases::make_ice_sheet(floating.ice, floating.water, floating.structure.model.cone);
+  ASSERT_EQ(q.size(), p.size());
+  for (std::size_t i = 0; i < q.size(); ++i)
+    EXPECT_EQ(q.motion[i], p.motion[i] == dem::Motion::prescribed ? dem::Motion::pushed : dem::Motion::free);
   EXPECT_NE(refusal<dem::InputError>("Ice/side strip width=0.001").find("Ice/side strip width"), std::string::npos);
   EXPECT_NE(refusal<dem::InputError>("Ice/side boundary=periodic").find("side boundary"), std::string::npos);
 }

@@ -227,3 +227,39 @@ TEST(System, SphereThrownOnARoughFloorSlidesAtMuGThenRolls)
   // Rolling: the contact point is at rest, v = omega R.
   EXPECT_NEAR(system.particles().angular_velocity[0].y() * radius, system.particles().velocity[0].x(), 0.01 * v0);
 }
+
+TEST(System, APrescribedParticleKeepsItsVelocityAPushedOneOnlyItsDrift)
+{
+  // Three spheres far apart under gravity and a load along +x: the free one accelerates in x and
+  // z, the prescribed one keeps its velocity, the pushed one its x velocity while it falls freely.
+  // Velocity Verlet is exact for constant forces: v and x to rounding.
+  ParticleStore p;
+  const Vec3    drift(0.2, 0.0, 0.0);
+  for (int k = 0; k < 3; ++k)
+    p.add(Vec3(k * 10 * radius, 0.0, 0.0), radius, density, 0, drift);
+  p.motion[1] = Motion::prescribed;
+  p.motion[2] = Motion::pushed;
+  SystemParameters parameters;
+  parameters.time_step = 1e-5;
+  System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
+  const Vec3 load(1e-3, 0.0, 0.0);
+  for (std::uint32_t id = 0; id < 3; ++id)
+    system.add_point_load(id, load);
+  system.initialize();
+  const int steps = 1000;
+  for (int n = 0; n < steps; ++n)
+    system.step();
+  const double t = steps * parameters.time_step, g = 9.81;
+  const ParticleStore &q = system.particles();
+  const double ax = load.x() / q.mass[system.slot_of(0)];
+  const auto   velocity = [&](const std::uint32_t id) { return q.velocity[system.slot_of(id)]; };
+  const auto   position = [&](const std::uint32_t id) { return q.position[system.slot_of(id)]; };
+  EXPECT_NEAR(velocity(0).x(), 0.2 + ax * t, 1e-12);
+  EXPECT_NEAR(velocity(0).z(), -g * t, 1e-12);
+  EXPECT_EQ(velocity(1), drift);
+  EXPECT_NEAR(position(1).z(), 0.0, 1e-15);
+  EXPECT_EQ(velocity(2).x(), drift.x());
+  EXPECT_NEAR(velocity(2).z(), -g * t, 1e-12);
+  EXPECT_NEAR(position(2).x(), 20 * radius + 0.2 * t, 1e-12);
+  EXPECT_NEAR(position(2).z(), -0.5 * g * t * t, 1e-12);
+}
