@@ -30,11 +30,12 @@ namespace floe::cases
       return front - ice.sheet_length();
     }
 
-    /// Whether a particle at @p y [m] lies in a driven side strip.
-    bool
-    in_side_strip(const IceParameters &ice, const double y)
+    /// The half width of the band across the drift between the driven side strips [m]; infinite
+    /// without them.
+    double
+    held_half_width(const IceParameters &ice)
     {
-      return ice.side_boundary == SideBoundary::driven && std::abs(y) > 0.5 * ice.width - ice.side_strip_width;
+      return ice.side_boundary == SideBoundary::driven ? 0.5 * ice.width - ice.side_strip_width : HUGE_VAL;
     }
 
     /// A sheet's row: its layer (the height of its centres) and its place across the drift.
@@ -67,7 +68,7 @@ namespace floe::cases
         particles.position[i].z() += shift;
         particles.velocity[i] = Vec3(ice.drift_speed, 0.0, 0.0);
         if (particles.position[i].x() < sheet.origin.x() + ice.pusher_depth ||
-            in_side_strip(ice, particles.position[i].y()))
+            std::abs(particles.position[i].y()) > held_half_width(ice))
           particles.motion[i] = ice.pusher_motion;
       }
     return particles;
@@ -97,8 +98,7 @@ namespace floe::cases
     inflow.drift_speed     = ice.drift_speed;
     inflow.period          = d;
     inflow.release_x       = sheet_back(ice, cone) + ice.pusher_depth;
-    inflow.held_half_width = ice.side_boundary == SideBoundary::driven ? 0.5 * ice.width - ice.side_strip_width
-                                                                       : HUGE_VAL;
+    inflow.held_half_width = held_half_width(ice);
     return inflow;
   }
 

@@ -43,10 +43,11 @@ namespace floe::dem
   {
     const InflowParameters &p     = parameters_;
     const double            drift = p.drift_speed * system.time();
+    const std::size_t       due   = std::floor(drift / (p.period * (1.0 - due_tolerance)));
     std::size_t             k     = n_fed(system);
-    if (drift < (k + 1) * p.period * (1.0 - due_tolerance))
+    if (due <= k)
       return;
-    for (; drift >= (k + 1) * p.period * (1.0 - due_tolerance); ++k)
+    for (; k < due; ++k)
       {
         ParticleStore batch = p.batch;
         for (Vec3 &x : batch.position)
