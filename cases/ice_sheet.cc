@@ -3,8 +3,11 @@
 #include "dem/lattice.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <stdexcept>
+#include <utility>
 
 namespace floe::cases
 {
@@ -81,19 +84,30 @@ namespace floe::cases
   {
     const dem::ParticleStore sheet = make_ice_sheet(ice, water, cone);
     const double             d     = ice.particle_diameter;
-    std::map<std::pair<long, long>, std::size_t> back_of_row;
+    // Each row's two back particles, the back one first.
+    std::map<std::pair<long, long>, std::array<std::size_t, 2>> back_of_row;
     for (std::size_t i = 0; i < sheet.size(); ++i)
       {
-        const auto [row, inserted] = back_of_row.try_emplace(row_of(sheet.position[i], d), i);
-        if (!inserted && sheet.position[i].x() < sheet.position[row->second].x())
-          row->second = i;
+        const auto [row, inserted] = back_of_row.try_emplace(row_of(sheet.position[i], d), std::array{i, i});
+        auto &[back, next] = row->second;
+        if (inserted)
+          continue;
+        if (sheet.position[i].x() < sheet.position[back].x())
+          next = std::exchange(back, i);
+        else if (next == back || sheet.position[i].x() < sheet.position[next].x())
+          next = i;
       }
     dem::InflowParameters inflow;
-    for (const auto &[row, i] : back_of_row)
+    for (const auto &[row, ends] : back_of_row)
       {
-        const std::size_t k = inflow.batch.add(sheet.position[i] - Vec3(d, 0.0, 0.0), sheet.radius[i],
-                                               ice.material.density, sheet.material[i], sheet.velocity[i]);
+        const auto [back, next] = ends;
+        if (next == back)
+          throw std::logic_error("ice_inflow: a row of the sheet holds one particle; the inflow needs two");
+        const std::size_t k = inflow.batch.add(sheet.position[back] - Vec3(d, 0.0, 0.0), sheet.radius[back],
+                                               ice.material.density, sheet.material[back], sheet.velocity[back]);
         inflow.batch.motion[k] = ice.pusher_motion;
+        inflow.back_ids.push_back(sheet.id[back]);
+        inflow.next_to_back_ids.push_back(sheet.id[next]);
       }
     inflow.drift_speed     = ice.drift_speed;
     inflow.period          = d;

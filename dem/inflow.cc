@@ -3,6 +3,8 @@
 #include "dem/input_error.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace floe::dem
 {
@@ -21,6 +23,10 @@ namespace floe::dem
     require_positive("inflow drift speed", drift_speed, "m/s");
     require_positive("inflow period", period, "m");
     require_in_range("inflow held half width", held_half_width, "m", 0.0, Bound::open, HUGE_VAL, Bound::closed);
+    if (back_ids.size() != batch.size() || next_to_back_ids.size() != batch.size())
+      throw InputError("inflow: the rows' back particles (" + std::to_string(back_ids.size()) + ", " +
+                       std::to_string(next_to_back_ids.size()) + ") do not match the batch's " +
+                       std::to_string(batch.size()) + " particles");
   }
 
   Inflow::Inflow(InflowParameters parameters)
@@ -52,9 +58,36 @@ namespace floe::dem
         ParticleStore batch = p.batch;
         for (Vec3 &x : batch.position)
           x.x() += drift - k * p.period;
+        continue_rows(system, k, batch);
         system.add_particles(batch);
       }
     release_pusher(system);
+  }
+
+  void
+  Inflow::continue_rows(const System &system, const std::size_t k, ParticleStore &batch) const
+  {
+    const ParticleStore &particles = system.particles();
+    const std::size_t    n         = batch.size();
+    std::vector<std::uint32_t> slot_of_id(particles.next_id(), invalid_slot);
+    for (std::uint32_t i = 0; i < particles.size(); ++i)
+      slot_of_id[particles.id[i]] = i;
+    // The copies' ids run on from the first fed particle's, batch by batch in the batch's order.
+    const std::uint32_t first_fed = particles.next_id() - system.n_particles_added();
+    const auto id_in_row = [&](const std::size_t j, const std::size_t rows_back) -> std::uint32_t {
+      if (k >= rows_back)
+        return first_fed + (k - rows_back) * n + j;
+      return rows_back - k == 1 ? parameters_.back_ids[j] : parameters_.next_to_back_ids[j];
+    };
+    for (std::size_t j = 0; j < n; ++j)
+      {
+        const std::uint32_t back = slot_of_id[id_in_row(j, 1)], ahead = slot_of_id[id_in_row(j, 2)];
+        if (back == invalid_slot || ahead == invalid_slot)
+          continue;
+        batch.position[j]         = 2.0 * particles.position[back] - particles.position[ahead];
+        batch.velocity[j]         = particles.velocity[back];
+        batch.angular_velocity[j] = particles.angular_velocity[back];
+      }
   }
 
   void

@@ -87,6 +87,7 @@ namespace floe::dem
           limits.bound   = value;
           limits.binding = name;
         }
+    limits.largest = std::min({candidates[0].first, candidates[1].first, limits.bond});
     return limits;
   }
 
@@ -94,13 +95,14 @@ namespace floe::dem
   TimeStepLimits::check(const double dt) const
   {
     require_positive("time_step", dt, "s");
-    if (dt <= bound)
+    if (dt <= largest)
       return;
     std::ostringstream message;
-    message << "parameter 'time_step' = " << dt << " s exceeds the stable bound " << bound
-            << " s set by the " << binding << " limit (Rayleigh dt_R = " << rayleigh
-            << " s, " << contact_time_name << " = " << contact << " s, bond 2/omega_max = " << bond
-            << " s); use a time step in (0, " << bound << "] s";
+    message << "parameter 'time_step' = " << dt << " s exceeds the largest step " << largest
+            << " s (Rayleigh dt_R = " << rayleigh << " s, " << contact_time_name << " = " << contact
+            << " s, bond 2/omega_max = " << bond << " s; the default steps are fractions of the bound "
+            << bound << " s set by the " << binding << " limit); use a time step in (0, " << largest
+            << "] s";
     throw InputError(message.str());
   }
 } // namespace floe::dem

@@ -37,12 +37,15 @@ namespace floe::dem
     /// 2 / omega_max of the bonded lattice, omega_max 1.05 x the Lanczos estimate and at most the
     /// bond-by-bond bound (dem/bond/bond_frequency.h) [s]; infinite without intact bonds
     double bond     = HUGE_VAL;
-    double bound    = HUGE_VAL; ///< the largest step allowed [s]
+    double bound    = HUGE_VAL; ///< the step of a fraction of 1 (`time_step_fraction`) [s]
     std::string binding;        ///< which limit sets the bound
+    /// The largest step a scene may give in seconds: the bound with the bond limit at 2/omega_max
+    /// itself, the edge of stability of the undamped lattice, so that a time-step ladder can
+    /// measure what the steps between the bound and that edge do to a result [s].
+    double largest  = HUGE_VAL;
 
-    /// The step used when the scene does not give one [s].
-
-    /// Throws InputError, giving every limit and the bound, when @p dt exceeds the bound.
+    /// Throws InputError, giving every limit, the bound and the largest step, when @p dt exceeds
+    /// the largest step.
     void check(double dt) const;
   };
 

@@ -191,6 +191,37 @@ TEST(Inflow, AFedSheetIsTheSheetOfTheFullLengthAndCarriesItsLoad)
   EXPECT_NEAR(fed_reaction.x(), load.x(), 0.05 * load.norm());
 }
 
+TEST(Inflow, AFloatingPusherIsFedWhereItsRowsAreNow)
+{
+  // A floating pusher drives the drift only: a sheet swaying and heaving as one (no force acts)
+  // keeps doing so, and every row fed continues it. It is the fresh sheet of the full length,
+  // moved by the drift, the sway and the heave, particle for particle and bond for bond, and
+  // everything moves as one. Fed at the lattice's place instead, the rows would lag the heave by
+  // 0.5 mm a row (a tenth of the gap that forms a bond) and overlap the sheet.
+  const double window = 0.4, d = 0.05;
+  const int    rows   = 10;
+  const Vec3   velocity(1.0, 0.02, 0.05); // the drift, a sway and a heave [m/s]
+  cases::IceParameters ice = windowed_ice(window);
+  ice.pusher_motion        = dem::Motion::pushed;
+  dem::System       fed    = ice_system(ice);
+  const dem::Inflow inflow = inflow_of(ice);
+  for (Vec3 &v : fed.particles().velocity)
+    v = velocity;
+  run_to(fed, inflow, rows * d / ice.drift_speed + 0.5 * fed.time_step());
+  ASSERT_EQ(inflow.n_fed(fed), rows);
+
+  cases::IceParameters full = ice;
+  full.window_length        = window + rows * d;
+  dem::System fresh         = ice_system(full, HUGE_VAL, fed.time_step());
+  const Vec3  moved         = velocity * fed.time();
+  EXPECT_EQ(particle_keys(fed, Vec3::Zero()), particle_keys(fresh, moved));
+  EXPECT_EQ(bond_keys(fed, Vec3::Zero()), bond_keys(fresh, moved));
+  double worst = 0.0;
+  for (const Vec3 &v : fed.particles().velocity)
+    worst = std::max(worst, (v - velocity).norm());
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
 {
   const double window = 0.4, d = 0.05;

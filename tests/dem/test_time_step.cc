@@ -1,6 +1,7 @@
 // The time-step limits of a scene (dem/time_step.h, physics.md section 6): the Hertz contact time
 // of the particle–wall pairs, and the step the default scene's ice gets from the bond limit.
 #include "dem/bond/bond_frequency.h"
+#include "dem/input_error.h"
 #include "dem/lattice.h"
 #include "dem/system.h"
 #include "dem/time_step.h"
@@ -91,4 +92,18 @@ TEST(TimeStep, DefaultSceneIceGetsItsStepFromTheSharpBondEstimate)
   EXPECT_DOUBLE_EQ(system.time_step(), default_step_fraction * bond_fraction * limits.bond);
   EXPECT_NEAR(system.time_step(), 5.99e-6, 0.01 * 5.99e-6);
   RecordProperty("default_time_step", std::to_string(system.time_step()));
+
+  // A step in seconds may go past the bound up to the undamped lattice's edge 2 / omega_max (for
+  // a time-step ladder), and no further; the refusal names the largest step.
+  EXPECT_DOUBLE_EQ(limits.largest, limits.bond);
+  EXPECT_NO_THROW(limits.check(0.99 * limits.bond));
+  try
+    {
+      limits.check(1.01 * limits.bond);
+      ADD_FAILURE() << "a step above 2 / omega_max was accepted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("exceeds the largest step"), std::string::npos) << e.what();
+    }
 }
