@@ -109,10 +109,7 @@ namespace floe::cases
     std::printf("particles %zu, bonds %zu, structure triangles %zu\n", system.particles().size(),
                 system.bonds().size(),
                 simulation.wall().triangles().size());
-    std::printf("time step %.4g s (limits: Rayleigh %.4g s, %s %.4g s, bond 2/omega %.4g s; bound %.4g s from the "
-                "%s limit)\n",
-                system.time_step(), l.rayleigh, l.contact_time_name.c_str(), l.contact, l.bond, l.bound,
-                l.binding.c_str());
+    std::printf("%s\n", l.describe(system.time_step()).c_str());
     print_ice_boundaries(scene, simulation);
     print_structure(simulation);
     print_analysis(scene);

@@ -91,6 +91,17 @@ namespace floe::dem
     return limits;
   }
 
+  std::string
+  TimeStepLimits::describe(const double dt) const
+  {
+    std::ostringstream line;
+    line.precision(4);
+    line << "time step " << dt << " s (limits: Rayleigh " << rayleigh << " s, " << contact_time_name
+         << " " << contact << " s, bond 2/omega " << bond << " s; bound " << bound << " s from the "
+         << binding << " limit; a step in seconds may go up to " << largest << " s)";
+    return line.str();
+  }
+
   void
   TimeStepLimits::check(const double dt) const
   {

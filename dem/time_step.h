@@ -44,6 +44,10 @@ namespace floe::dem
     /// measure what the steps between the bound and that edge do to a result [s].
     double largest  = HUGE_VAL;
 
+    /// One line for a run's plan: the step @p dt [s], every limit, the bound and what sets it,
+    /// and the largest step.
+    std::string describe(double dt) const;
+
     /// Throws InputError, giving every limit, the bound and the largest step, when @p dt exceeds
     /// the largest step.
     void check(double dt) const;

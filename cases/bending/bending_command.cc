@@ -36,10 +36,7 @@ namespace floe::cases::bending
       const double max_steps = std::ceil(p.loading.max_pin_displacement / p.loading.pin_speed / system.time_step());
       std::printf("four-point bending: particles %zu, bonds %zu; span %.4g m, pins %.4g m apart, b %.4g m, h %.4g m\n",
                   system.particles().size(), system.bonds().size(), g.span, g.pin_spacing, g.width, g.height);
-      std::printf("time step %.4g s (limits: Rayleigh %.4g s, %s %.4g s, bond 2/omega %.4g s; bound %.4g s from the "
-                  "%s limit)\n",
-                  system.time_step(), l.rayleigh, l.contact_time_name.c_str(), l.contact, l.bond, l.bound,
-                  l.binding.c_str());
+      std::printf("%s\n", l.describe(system.time_step()).c_str());
       std::printf("pins at %.4g m/s to %.4g m at most: up to %.0f steps; bond strength %.6g Pa, criterion %s\n",
                   p.loading.pin_speed, p.loading.max_pin_displacement, max_steps, p.beam.bonds.tensile_strength,
                   p.beam.bonds.absolute_normal_force ? "absolute" : "signed");
