@@ -10,6 +10,9 @@ namespace floe::cases
   struct RunParameters
   {
     double       end_time            = 0.5;  ///< simulated time [s]
+    /// The ice's drift at which the run ends [m], so that runs at several drift speeds cover the
+    /// same length of ice; 0: at end_time. Scene::read() turns it into end_time.
+    double       end_drift           = 0.0;
     double       time_step           = 0.0;  ///< [s]; 0: the time step fraction of the stable bound
     double       time_step_fraction  = dem::default_step_fraction; ///< of the stable bound [-]
     double       frame_interval      = 0.02; ///< between VTK frames [s]

@@ -139,6 +139,8 @@ namespace floe::cases
     Scene scene;
     scene.run.parse(prm);
     scene.ice.parse(prm);
+    if (scene.run.end_drift > 0.0)
+      scene.run.end_time = scene.run.end_drift / scene.ice.drift_speed;
     scene.water.parse(prm);
     if (scene.water.current_follows_drift)
       scene.water.model.current_velocity = dem::Vec3(scene.ice.drift_speed, 0.0, 0.0);

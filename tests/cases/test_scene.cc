@@ -313,6 +313,20 @@ TEST(SceneParameters, TheTimeStepIsTheFractionOfTheStableBoundAskedFor)
               std::string::npos);
 }
 
+TEST(SceneParameters, AnEndDriftEndsEverySpeedAfterTheSameLengthOfIce)
+{
+  // Runs at several drift speeds cover the same ice: the end time is the drift over the speed,
+  // and without an end drift the end time stands.
+  for (const double speed : {0.04, 0.2})
+    {
+      const cases::Scene scene = read({"Ice/drift speed=" + std::to_string(speed), "Run/end drift=1.6",
+                                       "Run/end time=3"});
+      EXPECT_DOUBLE_EQ(scene.run.end_time, 1.6 / speed);
+    }
+  EXPECT_EQ(read({"Run/end time=3"}).run.end_time, 3.0);
+  EXPECT_NE(refusal<dem::InputError>("Run/end drift=-1").find("Run/end drift=-1"), std::string::npos);
+}
+
 TEST(IceSheet, AWindowIsRefusedShorterThanFourPusherDepths)
 {
   const std::string message = refusal<dem::InputError>("Ice/window length=0.05");
