@@ -47,6 +47,30 @@ namespace floe::cases
     {
       return {std::lround(x.z() / (0.1 * diameter)), std::lround(x.y() / (0.1 * diameter))};
     }
+    /// The bonds the lattice gives @p batch at t = 0: pairs touching within the formation gap
+    /// (the fraction @p formation_gap of the radii's sum), among the batch's particles (indices
+    /// j < n) and to the back particles of its rows, the sheet's slots @p back (indices n + j).
+    std::vector<std::array<std::uint32_t, 2>>
+    lattice_bonds(const dem::ParticleStore &batch, const dem::ParticleStore &sheet,
+                  const std::vector<std::size_t> &back, const double formation_gap)
+    {
+      const std::uint32_t n = batch.size();
+      const auto place = [&](const std::uint32_t j) -> std::pair<Vec3, double> {
+        if (j < n)
+          return {batch.position[j], batch.radius[j]};
+        return {sheet.position[back[j - n]], sheet.radius[back[j - n]]};
+      };
+      std::vector<std::array<std::uint32_t, 2>> bonds;
+      for (std::uint32_t a = 0; a < n; ++a)
+        for (std::uint32_t b = a + 1; b < 2 * n; ++b)
+          {
+            const auto [xa, ra] = place(a);
+            const auto [xb, rb] = place(b);
+            if ((xb - xa).norm() - (ra + rb) < formation_gap * (ra + rb))
+              bonds.push_back({a, b});
+          }
+      return bonds;
+    }
   } // namespace
 
   dem::ParticleStore
@@ -98,6 +122,7 @@ namespace floe::cases
           next = i;
       }
     dem::InflowParameters inflow;
+    std::vector<std::size_t> back_slots;
     for (const auto &[row, ends] : back_of_row)
       {
         const auto [back, next] = ends;
@@ -106,9 +131,11 @@ namespace floe::cases
         const std::size_t k = inflow.batch.add(sheet.position[back] - Vec3(d, 0.0, 0.0), sheet.radius[back],
                                                ice.material.density, sheet.material[back], sheet.velocity[back]);
         inflow.batch.motion[k] = ice.pusher_motion;
+        back_slots.push_back(back);
         inflow.back_ids.push_back(sheet.id[back]);
         inflow.next_to_back_ids.push_back(sheet.id[next]);
       }
+    inflow.batch_bonds = lattice_bonds(inflow.batch, sheet, back_slots, ice.bonds.formation_gap);
     inflow.drift_speed     = ice.drift_speed;
     inflow.period          = d;
     inflow.release_x       = sheet_back(ice, cone) + ice.pusher_depth;

@@ -3,6 +3,7 @@
 #include "dem/input_error.h"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,9 +25,13 @@ namespace floe::dem
     require_positive("inflow period", period, "m");
     require_in_range("inflow held half width", held_half_width, "m", 0.0, Bound::open, HUGE_VAL, Bound::closed);
     if (back_ids.size() != batch.size() || next_to_back_ids.size() != batch.size())
-      throw InputError("inflow: the rows' back particles (" + std::to_string(back_ids.size()) + ", " +
-                       std::to_string(next_to_back_ids.size()) + ") do not match the batch's " +
-                       std::to_string(batch.size()) + " particles");
+      throw std::logic_error("inflow: the rows' back particles (" + std::to_string(back_ids.size()) + ", " +
+                             std::to_string(next_to_back_ids.size()) + ") do not match the batch's " +
+                             std::to_string(batch.size()) + " particles");
+    for (const auto &[a, b] : batch_bonds)
+      if (a >= 2 * batch.size() || b >= 2 * batch.size() || (a >= batch.size() && b >= batch.size()))
+        throw std::logic_error("inflow: a batch bond (" + std::to_string(a) + ", " + std::to_string(b) +
+                               ") does not join a particle of the batch");
   }
 
   Inflow::Inflow(InflowParameters parameters)
@@ -59,34 +64,45 @@ namespace floe::dem
         for (Vec3 &x : batch.position)
           x.x() += drift - k * p.period;
         continue_rows(system, k, batch);
-        system.add_particles(batch);
+        std::vector<BondedPair> pairs;
+        pairs.reserve(p.batch_bonds.size());
+        for (const auto &[a, b] : p.batch_bonds)
+          pairs.push_back({id_of(system, k, a), id_of(system, k, b)});
+        system.add_particles(batch, pairs);
       }
     release_pusher(system);
+  }
+
+  std::uint32_t
+  Inflow::id_of(const System &system, const std::size_t k, const std::uint32_t j) const
+  {
+    // The copies' ids run on from the first fed particle's, copy by copy in the batch's order.
+    const std::size_t   n         = parameters_.batch.size();
+    const std::uint32_t first_fed = system.particles().next_id() - system.n_particles_added();
+    if (j < n)
+      return first_fed + k * n + j;
+    return k == 0 ? parameters_.back_ids[j - n] : first_fed + (k - 1) * n + (j - n);
   }
 
   void
   Inflow::continue_rows(const System &system, const std::size_t k, ParticleStore &batch) const
   {
     const ParticleStore &particles = system.particles();
-    const std::size_t    n         = batch.size();
-    std::vector<std::uint32_t> slot_of_id(particles.next_id(), invalid_slot);
-    for (std::uint32_t i = 0; i < particles.size(); ++i)
-      slot_of_id[particles.id[i]] = i;
-    // The copies' ids run on from the first fed particle's, batch by batch in the batch's order.
-    const std::uint32_t first_fed = particles.next_id() - system.n_particles_added();
-    const auto id_in_row = [&](const std::size_t j, const std::size_t rows_back) -> std::uint32_t {
-      if (k >= rows_back)
-        return first_fed + (k - rows_back) * n + j;
-      return rows_back - k == 1 ? parameters_.back_ids[j] : parameters_.next_to_back_ids[j];
-    };
-    for (std::size_t j = 0; j < n; ++j)
+    const std::uint32_t  n         = batch.size();
+    for (std::uint32_t j = 0; j < n; ++j)
       {
-        const std::uint32_t back = slot_of_id[id_in_row(j, 1)], ahead = slot_of_id[id_in_row(j, 2)];
+        if (batch.motion[j] != Motion::pushed)
+          continue;
+        const std::uint32_t back  = system.slot_of(id_of(system, k, n + j));
+        const std::uint32_t ahead = system.slot_of(k == 0 ? parameters_.next_to_back_ids[j]
+                                                          : id_of(system, k - 1, n + j));
         if (back == invalid_slot || ahead == invalid_slot)
           continue;
-        batch.position[j]         = 2.0 * particles.position[back] - particles.position[ahead];
-        batch.velocity[j]         = particles.velocity[back];
-        batch.angular_velocity[j] = particles.angular_velocity[back];
+        const Vec3 &x = particles.position[back], &w = particles.angular_velocity[back];
+        batch.position[j] = 2.0 * x - particles.position[ahead];
+        const Vec3 rigid  = particles.velocity[back] + w.cross(batch.position[j] - x);
+        batch.velocity[j] = Vec3(batch.velocity[j].x(), rigid.y(), rigid.z()); // vx: the drift, prescribed
+        batch.angular_velocity[j] = w;
       }
   }
 

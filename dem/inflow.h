@@ -2,20 +2,25 @@
 // An inflow boundary: a periodic sheet fed in at its back as it drifts, so that a long run keeps
 // a fixed length of ice in the domain at a fixed cost. The sheet is a lattice with a period p
 // along the drift; the batch is the sheet's period behind its back at t = 0 (one particle more
-// for every row). When the sheet has drifted (k + 1) p, its k-th copy is added where each row
-// continues now: past the row's back particle by the row's last spacing (the back particle less
-// the one ahead of it), moving as the back particle moves, and bonded to it by
-// System::add_particles() as the sheet's own bonds were formed. For a clamped pusher that is
-// the lattice's own place, the drift so far less k p; a floating pusher heaves, sways and
-// pitches with the sheet, and the new row follows it instead of overlapping it. The batch's
-// particles are driven (the pusher strip, prescribed or pushed); at each feed the driven
-// particles that have crossed the release line become free, so that the pusher strip stays at
-// the boundary instead of drifting with the sheet. Particles outside the held band across the
-// drift (driven side strips) stay driven. The number fed follows from the system's count of
-// added particles, and the rows' back particles from their permanent ids, so a restarted run
-// goes on feeding where the checkpoint left it, with no state of its own.
+// for every row), with the bonds it has in the lattice: among its own particles and to the
+// period ahead. When the sheet has drifted (k + 1) p, its k-th copy is added, bonded by those
+// pairs to the (k - 1)-th copy (the first to the sheet's back particles) whatever the sheet's
+// strain, as the sheet's own bonds were formed. A clamped (prescribed) row's copy goes to the
+// lattice's place, the drift so far less k p; a pushed row (a floating pusher heaves, sways and
+// pitches with the sheet) continues where the row is now: past its back particle by the row's
+// last spacing, moving with it, instead of overlapping it. The batch's particles are driven
+// (the pusher strip, prescribed or pushed); at each feed the driven particles that have crossed
+// the release line become free, so that the pusher strip stays at the boundary instead of
+// drifting with the sheet. Particles outside the held band across the drift (driven side strips)
+// stay driven. The number fed follows from the system's count of added particles, and the rows'
+// particles from their permanent ids, so a restarted run goes on feeding where the checkpoint
+// left it, with no state of its own.
 #include "dem/particles.h"
 #include "dem/system.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
 
 namespace floe::dem
 {
@@ -25,12 +30,16 @@ namespace floe::dem
     /// For each particle of the batch, the permanent ids of its row's back particle at t = 0 and
     /// of the one ahead of it (one period on): the row the batch's first copy continues.
     std::vector<std::uint32_t> back_ids, next_to_back_ids;
+    /// The bonds of a copy, as pairs of indices: j < n the copy's particle j, n + j the
+    /// particle j of the period ahead (the previous copy; for the first, back_ids[j]).
+    std::vector<std::array<std::uint32_t, 2>> batch_bonds;
     double drift_speed      = 0.0;    ///< v [m/s], along +x
     double period           = 0.0;    ///< p, the lattice's period along x [m]
     double release_x        = 0.0;    ///< driven particles past this x [m] become free
     double held_half_width  = HUGE_VAL; ///< ... unless |y| exceeds this [m] (driven side strips)
 
-    /// Throws InputError naming the parameter on an empty batch, a non-positive speed or period.
+    /// Throws InputError naming the parameter on an empty batch, a non-positive speed or period;
+    /// std::logic_error where the rows' ids or the bonds' indices do not fit the batch.
     void check() const;
   };
 
@@ -49,9 +58,12 @@ namespace floe::dem
     const InflowParameters &parameters() const { return parameters_; }
 
   private:
-    /// Places the k-th copy @p batch (at the lattice's place) where its rows continue in
-    /// @p system, with the velocities of the rows' back particles; a row whose back particles
-    /// have left the system keeps the lattice's place.
+    /// The permanent id of particle @p j (an index of batch_bonds) of the k-th copy's bonds in
+    /// @p system.
+    std::uint32_t id_of(const System &system, std::size_t k, std::uint32_t j) const;
+    /// Places the pushed particles of the k-th copy @p batch (at the lattice's place) where
+    /// their rows continue in @p system, moving with the rows' back particles as a rigid body; a
+    /// row whose back particles have left the system (the back broken up) keeps the lattice's place.
     void continue_rows(const System &system, std::size_t k, ParticleStore &batch) const;
     void release_pusher(System &system) const;
 

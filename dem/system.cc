@@ -139,55 +139,55 @@ namespace floe::dem
   }
 
   // Bonds form between the pairs of the neighbour list whose gap is below the formation
-  // tolerance (physics.md section 3). At set-up (every id) the list's pairs come in increasing
-  // first slot, so the bonds come out sorted as the BondStore requires; later ones are sorted in.
-  std::size_t
-  System::form_bonds(const std::uint32_t first_id)
+  // tolerance (physics.md section 3). The list's pairs come in increasing first slot, so the
+  // bonds come out sorted as the BondStore requires.
+  void
+  System::form_bonds()
   {
-    const double      tolerance = bond_model_->parameters().formation_gap;
-    const std::size_t n_before  = bonds_.size();
+    const double tolerance = bond_model_->parameters().formation_gap;
     for (std::uint32_t i = 0; i < particles_.size(); ++i)
       for (std::uint32_t k = neighbours_.pair_begin[i]; k < neighbours_.pair_begin[i + 1]; ++k)
         {
           const std::uint32_t j = neighbours_.partner[k];
-          if (particles_.id[i] < first_id && particles_.id[j] < first_id)
-            continue;
           const double sum_radii = particles_.radius[i] + particles_.radius[j];
           const double gap = (particles_.position[j] - particles_.position[i]).norm() - sum_radii;
           if (gap < tolerance * sum_radii)
             bonds_.add(i, j, particles_, bond_model_->parameters());
         }
-    if (first_id > 0)
-      {
-        std::vector<std::uint32_t> same_slots(particles_.size());
-        std::iota(same_slots.begin(), same_slots.end(), 0u);
-        bonds_.remap(same_slots);
-      }
-    return bonds_.size() - n_before;
   }
 
-  // The batch joins the store and the search; a second rebuild takes its new bonded pairs out of
-  // the contact search, as at set-up. Two rebuilds per batch: a row of an inflow every few
-  // thousand steps.
+  // The batch joins the store and the search; its bonds are sorted in, and a second rebuild
+  // takes the new bonded pairs out of the contact search, as at set-up. Two rebuilds per batch:
+  // a row of an inflow every few thousand steps.
   void
-  System::add_particles(const ParticleStore &batch)
+  System::add_particles(const ParticleStore &batch, const std::vector<BondedPair> &pairs)
   {
     if (!initialized_)
       throw std::logic_error("System::add_particles() before initialize()");
+    if (!bond_model_ && !pairs.empty())
+      throw std::logic_error("System::add_particles(): bonds asked for in a scene without a bond model");
     for (std::size_t k = 0; k < batch.size(); ++k)
       if (batch.material[k] >= materials_.n_materials())
         throw InputError("an added particle has material " + std::to_string(batch.material[k]) +
                          ", but the scene defines " + std::to_string(materials_.n_materials()) + " materials");
-    const std::uint32_t first_id = particles_.next_id();
     particles_.append(batch);
     n_added_ += batch.size();
     position_at_build_.resize(particles_.size(), Vec3::Zero());
     rebuild();
-    if (bond_model_)
+    if (pairs.empty())
+      return;
+    const std::size_t n_before = bonds_.size();
+    for (const auto &[a, b] : pairs)
       {
-        n_bonds_added_ += form_bonds(first_id);
-        rebuild();
+        const std::uint32_t i = slot_of(a), j = slot_of(b);
+        if (i != invalid_slot && j != invalid_slot)
+          bonds_.add(i, j, particles_, bond_model_->parameters());
       }
+    n_bonds_added_ += bonds_.size() - n_before;
+    std::vector<std::uint32_t> same_slots(particles_.size());
+    std::iota(same_slots.begin(), same_slots.end(), 0u);
+    bonds_.remap(same_slots);
+    rebuild();
   }
 
   void
@@ -229,9 +229,10 @@ namespace floe::dem
       {
         std::ostringstream message;
         message << "unstable run at step " << n_steps_ + 1 << ", time " << time_ + dt_ << " s: "
-                << n_non_finite << " particle(s) reached a non-finite position. The time step "
-                << dt_ << " s is within the computed bound " << limits_.bound << " s ("
-                << limits_.binding << "); reduce time_step, or check the forces of the scene";
+                << n_non_finite << " particle(s) reached a non-finite position. The time step is "
+                << dt_ << " s, the computed bound " << limits_.bound << " s (" << limits_.binding
+                << "), the largest step " << limits_.largest
+                << " s; reduce time_step, or check the forces of the scene";
         throw InstabilityError(message.str());
       }
     max_displacement_squared_ = max_squared;

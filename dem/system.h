@@ -19,6 +19,7 @@
 #include "dem/wall/wall.h"
 #include "dem/water/water.h"
 
+#include <array>
 #include <iosfwd>
 #include <optional>
 #include <vector>
@@ -67,6 +68,9 @@ namespace floe::dem
     double total() const { return translational + rotational + bond + contact; }
   };
 
+  /// A bond to form, by the permanent ids of its two particles.
+  using BondedPair = std::array<std::uint32_t, 2>;
+
   class System
   {
   public:
@@ -91,11 +95,14 @@ namespace floe::dem
     void initialize();
 
     /// Adds @p batch's particles to the running scene (an inflow boundary), with new permanent
-    /// ids, and bonds each to the particles it touches (old or new: the gap below the bond
-    /// model's formation gap) as at set-up. Their forces count from the next step. After
-    /// initialize(); they must be of the scene's materials, and as far from the rest as the
-    /// scene's time step allows (the step is not checked again).
-    void add_particles(const ParticleStore &batch);
+    /// ids (next_id() onwards, in the batch's order), and forms the bonds @p pairs (permanent
+    /// ids, old or new; a pair with a particle no longer in the system is skipped), each
+    /// unstrained at the pair's present distance. The pairs are named rather than found by the
+    /// formation gap: a running sheet is strained, and a gap of its strain would leave bonds
+    /// out. Their forces count from the next step. After initialize(); they must be of the
+    /// scene's materials, and as far from the rest as the scene's time step allows (the step
+    /// is not checked again).
+    void add_particles(const ParticleStore &batch, const std::vector<BondedPair> &pairs);
 
     /// Advances one time step. Throws InstabilityError (step, time, bound) when the state turns
     /// non-finite.
@@ -151,9 +158,8 @@ namespace floe::dem
     template <class Law>
     void add_slab_forces(const SlotRange &slab, const LawTable<Law> &contact,
                          std::vector<BrokenBond> &newly_broken);
-    /// Bonds the touching pairs of the neighbour list with a particle of id >= @p first_id;
-    /// returns how many.
-    std::size_t form_bonds(std::uint32_t first_id = 0);
+    /// Bonds the touching pairs of the neighbour list (at set-up).
+    void form_bonds();
 
     ParticleStore                    particles_;
     MaterialTable                    materials_;

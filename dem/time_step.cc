@@ -99,6 +99,9 @@ namespace floe::dem
     line << "time step " << dt << " s (limits: Rayleigh " << rayleigh << " s, " << contact_time_name
          << " " << contact << " s, bond 2/omega " << bond << " s; bound " << bound << " s from the "
          << binding << " limit; a step in seconds may go up to " << largest << " s)";
+    if (dt > bound)
+      line << "\nwarning: the time step is past the bound, closer to the edge of stability "
+              "2/omega_max than the default allows: for a time-step ladder; the run may become unstable";
     return line.str();
   }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The time-step limits of physics.md section 6, computed from the scene, and the rule that turns
-// them into a bound that a user's step may not exceed and a default step.
+// The time-step limits of physics.md section 6, computed from the scene, and the rules that turn
+// them into the bound of which the default step is a fraction, and the largest step a scene may
+// give (past the bound only for a time-step ladder).
 #include "dem/bond/parallel_bond.h"
 #include "dem/material_table.h"
 #include "dem/particles.h"
@@ -45,7 +46,7 @@ namespace floe::dem
     double largest  = HUGE_VAL;
 
     /// One line for a run's plan: the step @p dt [s], every limit, the bound and what sets it,
-    /// and the largest step.
+    /// and the largest step; a step past the bound is marked as such.
     std::string describe(double dt) const;
 
     /// Throws InputError, giving every limit, the bound and the largest step, when @p dt exceeds

@@ -4,6 +4,7 @@
 #include "cases/parameters/scene_file.h"
 
 #include "cases/parameters/coupling_topic.h"
+#include "cases/parameters/entries.h"
 #include "cases/parameters/scene_kind.h"
 #include "cases/scene.h"
 #include "dem/input_error.h"
@@ -140,7 +141,14 @@ namespace floe::cases
     scene.run.parse(prm);
     scene.ice.parse(prm);
     if (scene.run.end_drift > 0.0)
-      scene.run.end_time = scene.run.end_drift / scene.ice.drift_speed;
+      {
+        dem::require_positive("Ice/drift speed (with Run/end drift)", scene.ice.drift_speed, "m/s");
+        scene.run.end_time = scene.run.end_drift / scene.ice.drift_speed;
+        // scene.prm then says how long the run is, and a restart's --set of it cannot mislead.
+        prm.enter_subsection("Run");
+        prm.set("end time", default_text(scene.run.end_time));
+        prm.leave_subsection();
+      }
     scene.water.parse(prm);
     if (scene.water.current_follows_drift)
       scene.water.model.current_velocity = dem::Vec3(scene.ice.drift_speed, 0.0, 0.0);

@@ -196,8 +196,8 @@ TEST(Inflow, AFloatingPusherIsFedWhereItsRowsAreNow)
   // A floating pusher drives the drift only: a sheet swaying and heaving as one (no force acts)
   // keeps doing so, and every row fed continues it. It is the fresh sheet of the full length,
   // moved by the drift, the sway and the heave, particle for particle and bond for bond, and
-  // everything moves as one. Fed at the lattice's place instead, the rows would lag the heave by
-  // 0.5 mm a row (a tenth of the gap that forms a bond) and overlap the sheet.
+  // everything moves as one. Fed at the lattice's place instead, a row would lag the sheet by
+  // the heave and sway of a row's period (2.5 mm and 1 mm) and overlap it.
   const double window = 0.4, d = 0.05;
   const int    rows   = 10;
   const Vec3   velocity(1.0, 0.02, 0.05); // the drift, a sway and a heave [m/s]
@@ -220,6 +220,25 @@ TEST(Inflow, AFloatingPusherIsFedWhereItsRowsAreNow)
   for (const Vec3 &v : fed.particles().velocity)
     worst = std::max(worst, (v - velocity).norm());
   EXPECT_LT(worst, 1e-9);
+}
+
+TEST(Inflow, EveryRowIsBondedToAStrainedSheet)
+{
+  // A running sheet is strained: stretched across the drift by 1e-4 (10 kPa here), its back
+  // particles stand up to 15 um off the lattice's place, 300 times the gap within which bonds
+  // form at set-up. Every copy still gets every bond of the lattice's period, and none breaks.
+  const int            rows = 10;
+  cases::IceParameters ice  = windowed_ice(0.4);
+  ice.bonds.tensile_strength = ice.bonds.shear_strength = 1.0e6;
+  dem::System       system = ice_system(ice);
+  const dem::Inflow inflow = inflow_of(ice);
+  for (Vec3 &x : system.particles().position)
+    x.y() *= 1.0 + 1e-4;
+  run_to(system, inflow, rows * 0.05 / ice.drift_speed + 0.5 * system.time_step());
+  ASSERT_EQ(inflow.n_fed(system), rows);
+  EXPECT_GT(inflow.parameters().batch_bonds.size(), 2 * inflow.parameters().batch.size());
+  EXPECT_EQ(system.n_bonds_added(), rows * inflow.parameters().batch_bonds.size());
+  EXPECT_TRUE(system.broken_bonds().empty());
 }
 
 TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)

@@ -97,6 +97,8 @@ TEST(TimeStep, DefaultSceneIceGetsItsStepFromTheSharpBondEstimate)
   // a time-step ladder), and no further; the refusal names the largest step.
   EXPECT_DOUBLE_EQ(limits.largest, limits.bond);
   EXPECT_NO_THROW(limits.check(0.99 * limits.bond));
+  EXPECT_EQ(limits.describe(limits.bound).find("warning"), std::string::npos);
+  EXPECT_NE(limits.describe(1.01 * limits.bound).find("warning: the time step is past the bound"), std::string::npos);
   try
     {
       limits.check(1.01 * limits.bond);
