@@ -235,9 +235,10 @@ def plot_errors(rows, path):
                 ax.errorbar([r["wall_s"] for r in shown], [100 * r[f"{name}_{suffix}"] for r in shown],
                             yerr=[100 * r[f"{name}_{suffix}_uncertainty"] for r in shown], fmt=marker, color=colour,
                             mfc=colour if marker == "o" else "none", capsize=3, label=label)
-            for r in shown:
-                ax.annotate(f"{r['member']}", (r["wall_s"], 100 * r[f"{name}_{suffix}"]), textcoords="offset points",
-                            xytext=(4, 4), fontsize=7, color=colour)
+            for r in shown:  # a member that did not finish says so beside its number
+                unfinished = "" if r["status"] == "done" or r["status"].startswith("unknown") else f" ({r['status']})"
+                ax.annotate(f"{r['member']}{unfinished}", (r["wall_s"], 100 * r[f"{name}_{suffix}"]),
+                            textcoords="offset points", xytext=(4, 4), fontsize=7, color=colour)
         reference = [r for r in rows if r["reference"] and r[f"{name}_error"] is not None and r["wall_s"]]
         if reference:
             ax.plot([reference[0]["wall_s"]], [0], "*", color="k", ms=10, label="the reference")
