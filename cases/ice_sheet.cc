@@ -47,12 +47,12 @@ namespace floe::cases
     {
       return {std::lround(x.z() / (0.1 * diameter)), std::lround(x.y() / (0.1 * diameter))};
     }
-    /// The bonds the lattice gives @p batch at t = 0: pairs touching within the formation gap
-    /// (the fraction @p formation_gap of the radii's sum), among the batch's particles (indices
-    /// j < n) and to the back particles of its rows, the sheet's slots @p back (indices n + j).
-    std::vector<std::array<std::uint32_t, 2>>
+    /// The bonds the lattice gives @p batch at t = 0: the pairs that touch as @p bond forms
+    /// bonds, among the batch's particles (indices j < n) and to the back particles of its
+    /// rows, the sheet's slots @p back (indices n + j).
+    std::vector<dem::BondedPair>
     lattice_bonds(const dem::ParticleStore &batch, const dem::ParticleStore &sheet,
-                  const std::vector<std::size_t> &back, const double formation_gap)
+                  const std::vector<std::size_t> &back, const dem::ParallelBondParameters &bond)
     {
       const std::uint32_t n = batch.size();
       const auto place = [&](const std::uint32_t j) -> std::pair<Vec3, double> {
@@ -60,13 +60,13 @@ namespace floe::cases
           return {batch.position[j], batch.radius[j]};
         return {sheet.position[back[j - n]], sheet.radius[back[j - n]]};
       };
-      std::vector<std::array<std::uint32_t, 2>> bonds;
+      std::vector<dem::BondedPair> bonds;
       for (std::uint32_t a = 0; a < n; ++a)
         for (std::uint32_t b = a + 1; b < 2 * n; ++b)
           {
             const auto [xa, ra] = place(a);
             const auto [xb, rb] = place(b);
-            if ((xb - xa).norm() - (ra + rb) < formation_gap * (ra + rb))
+            if (bond.touches((xb - xa).norm(), ra + rb))
               bonds.push_back({a, b});
           }
       return bonds;
@@ -135,7 +135,7 @@ namespace floe::cases
         inflow.back_ids.push_back(sheet.id[back]);
         inflow.next_to_back_ids.push_back(sheet.id[next]);
       }
-    inflow.batch_bonds = lattice_bonds(inflow.batch, sheet, back_slots, ice.bonds.formation_gap);
+    inflow.batch_bonds = lattice_bonds(inflow.batch, sheet, back_slots, ice.bonds);
     inflow.drift_speed     = ice.drift_speed;
     inflow.period          = d;
     inflow.release_x       = sheet_back(ice, cone) + ice.pusher_depth;

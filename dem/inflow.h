@@ -18,7 +18,6 @@
 #include "dem/particles.h"
 #include "dem/system.h"
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -32,7 +31,7 @@ namespace floe::dem
     std::vector<std::uint32_t> back_ids, next_to_back_ids;
     /// The bonds of a copy, as pairs of indices: j < n the copy's particle j, n + j the
     /// particle j of the period ahead (the previous copy; for the first, back_ids[j]).
-    std::vector<std::array<std::uint32_t, 2>> batch_bonds;
+    std::vector<BondedPair> batch_bonds;
     double drift_speed      = 0.0;    ///< v [m/s], along +x
     double period           = 0.0;    ///< p, the lattice's period along x [m]
     double release_x        = 0.0;    ///< driven particles past this x [m] become free

@@ -144,15 +144,14 @@ namespace floe::dem
   void
   System::form_bonds()
   {
-    const double tolerance = bond_model_->parameters().formation_gap;
+    const ParallelBondParameters &bond = bond_model_->parameters();
     for (std::uint32_t i = 0; i < particles_.size(); ++i)
       for (std::uint32_t k = neighbours_.pair_begin[i]; k < neighbours_.pair_begin[i + 1]; ++k)
         {
           const std::uint32_t j = neighbours_.partner[k];
-          const double sum_radii = particles_.radius[i] + particles_.radius[j];
-          const double gap = (particles_.position[j] - particles_.position[i]).norm() - sum_radii;
-          if (gap < tolerance * sum_radii)
-            bonds_.add(i, j, particles_, bond_model_->parameters());
+          if (bond.touches((particles_.position[j] - particles_.position[i]).norm(),
+                           particles_.radius[i] + particles_.radius[j]))
+            bonds_.add(i, j, particles_, bond);
         }
   }
 

@@ -87,7 +87,9 @@ namespace floe::dem
           limits.bound   = value;
           limits.binding = name;
         }
-    limits.largest = std::min({candidates[0].first, candidates[1].first, limits.bond});
+    // The rules' limits as in the bound, the bonds' at the undamped lattice's edge itself.
+    limits.largest = std::min({rayleigh_fraction * limits.rayleigh, contact_time_fraction * limits.contact,
+                               limits.bond});
     return limits;
   }
 

@@ -37,6 +37,12 @@ namespace floe::dem
     /// as tension does).
     bool   absolute_normal_force = false;
 
+    /// Whether two spheres of radii summing to @p sum_radii [m], centres @p distance [m] apart,
+    /// are close enough to bond (the gap below formation_gap of the sum).
+    bool touches(const double distance, const double sum_radii) const
+    {
+      return distance - sum_radii < formation_gap * sum_radii;
+    }
     void check() const;
   };
 
