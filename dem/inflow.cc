@@ -99,6 +99,9 @@ namespace floe::dem
         if (back == invalid_slot || ahead == invalid_slot)
           continue;
         const Vec3 &x = particles.position[back], &w = particles.angular_velocity[back];
+        const double spacing = (x - particles.position[ahead]).norm();
+        if (std::abs(spacing - parameters_.period) > named_bond_strain_limit * parameters_.period)
+          continue; // the row's back has broken up: there is no row to continue
         batch.position[j] = 2.0 * x - particles.position[ahead];
         const Vec3 rigid  = particles.velocity[back] + w.cross(batch.position[j] - x);
         batch.velocity[j] = Vec3(batch.velocity[j].x(), rigid.y(), rigid.z()); // vx: the drift, prescribed
@@ -110,9 +113,17 @@ namespace floe::dem
   Inflow::release_pusher(System &system) const
   {
     ParticleStore &particles = system.particles();
+    // A driven particle with no intact bond left has broken off the sheet: it is rubble, not the
+    // ice that drives the sheet, and goes free wherever it is.
+    std::vector<bool> bonded(particles.size(), !system.has_bonds());
+    const BondStore  &bonds = system.bonds();
+    for (std::size_t b = 0; b < bonds.size(); ++b)
+      if (bonds.state[b] == BondState::intact)
+        bonded[bonds.first[b]] = bonded[bonds.second[b]] = true;
     for (std::size_t i = 0; i < particles.size(); ++i)
-      if (particles.motion[i] != Motion::free && particles.position[i].x() > parameters_.release_x &&
-          std::abs(particles.position[i].y()) <= parameters_.held_half_width)
+      if (particles.motion[i] != Motion::free &&
+          (!bonded[i] || (particles.position[i].x() > parameters_.release_x &&
+                          std::abs(particles.position[i].y()) <= parameters_.held_half_width)))
         particles.motion[i] = Motion::free;
   }
 } // namespace floe::dem

@@ -11,7 +11,9 @@
 // last spacing, moving with it, instead of overlapping it. The batch's particles are driven
 // (the pusher strip, prescribed or pushed); at each feed the driven particles that have crossed
 // the release line become free, so that the pusher strip stays at the boundary instead of
-// drifting with the sheet. Particles outside the held band across the drift (driven side strips)
+// drifting with the sheet, and so do those that have lost every bond (broken off, rubble). A
+// pushed row whose back particles are no longer a period apart (the back broken up) gets the
+// lattice's place, and the system bonds only the pairs that touch (System::add_particles()). Particles outside the held band across the drift (driven side strips)
 // stay driven. The number fed follows from the system's count of added particles, and the rows'
 // particles from their permanent ids, so a restarted run goes on feeding where the checkpoint
 // left it, with no state of its own.
@@ -48,7 +50,8 @@ namespace floe::dem
     explicit Inflow(InflowParameters parameters);
 
     /// Adds every batch the drift of @p system's time calls for (one, every p / v), and frees
-    /// the pusher particles past the release line. Call after every step.
+    /// the pusher particles past the release line and those with no bond left. Call after
+    /// every step.
     void feed(System &system) const;
 
     /// The number of batches @p system holds (fed so far).
@@ -62,8 +65,11 @@ namespace floe::dem
     std::uint32_t id_of(const System &system, std::size_t k, std::uint32_t j) const;
     /// Places the pushed particles of the k-th copy @p batch (at the lattice's place) where
     /// their rows continue in @p system, moving with the rows' back particles as a rigid body; a
-    /// row whose back particles have left the system (the back broken up) keeps the lattice's place.
+    /// row whose back particles have left the system or are no longer a period apart (within
+    /// named_bond_strain_limit: the back broken up) keeps the lattice's place.
     void continue_rows(const System &system, std::size_t k, ParticleStore &batch) const;
+    /// Frees the driven particles past the release line (inside the held band) and those with
+    /// no intact bond.
     void release_pusher(System &system) const;
 
     InflowParameters parameters_;

@@ -179,10 +179,15 @@ namespace floe::dem
     for (const auto &[a, b] : pairs)
       {
         const std::uint32_t i = slot_of(a), j = slot_of(b);
-        if (i != invalid_slot && j != invalid_slot)
+        if (i == invalid_slot || j == invalid_slot)
+          continue;
+        const double sum_radii = particles_.radius[i] + particles_.radius[j];
+        const double distance  = (particles_.position[j] - particles_.position[i]).norm();
+        if (std::abs(distance - sum_radii) <= named_bond_strain_limit * sum_radii)
           bonds_.add(i, j, particles_, bond_model_->parameters());
       }
     n_bonds_added_ += bonds_.size() - n_before;
+    n_bonds_refused_ += pairs.size() - (bonds_.size() - n_before);
     std::vector<std::uint32_t> same_slots(particles_.size());
     std::iota(same_slots.begin(), same_slots.end(), 0u);
     bonds_.remap(same_slots);
@@ -225,16 +230,42 @@ namespace floe::dem
         max_squared = std::max(max_squared, squared);
       }
     if (n_non_finite > 0)
-      {
-        std::ostringstream message;
-        message << "unstable run at step " << n_steps_ + 1 << ", time " << time_ + dt_ << " s: "
-                << n_non_finite << " particle(s) reached a non-finite position. The time step is "
-                << dt_ << " s, the computed bound " << limits_.bound << " s (" << limits_.binding
-                << "), the largest step " << limits_.largest
-                << " s; reduce time_step, or check the forces of the scene";
-        throw InstabilityError(message.str());
-      }
+      throw_instability(n_non_finite);
     max_displacement_squared_ = max_squared;
+  }
+
+  // Where the instability is: the first particle whose position is no longer finite, where it was
+  // at the last neighbour-list build, and its intact bonds (their number, and the shortest
+  // formation length against the pair's sum of radii: a bond formed short is stiffer than the
+  // lattice's bonds the bound was computed for).
+  void
+  System::throw_instability(const std::int64_t n_non_finite) const
+  {
+    const ParticleStore &p = particles_;
+    std::size_t          i = 0;
+    while (i < p.size() && std::isfinite(p.position[i].squaredNorm()))
+      ++i;
+    std::size_t n_intact = 0;
+    double      shortest = HUGE_VAL;
+    for (std::size_t b = 0; b < bonds_.size(); ++b)
+      if (bonds_.state[b] == BondState::intact && (bonds_.first[b] == i || bonds_.second[b] == i))
+        {
+          ++n_intact;
+          const double sum_radii = p.radius[bonds_.first[b]] + p.radius[bonds_.second[b]];
+          shortest = std::min(shortest, 1.0 / (bonds_.inverse_length[b] * sum_radii));
+        }
+    const Vec3        &x = position_at_build_[i];
+    std::ostringstream message;
+    message << "unstable run at step " << n_steps_ + 1 << ", time " << time_ + dt_ << " s: "
+            << n_non_finite << " particle(s) reached a non-finite position, the first particle "
+            << p.id[i] << " (at " << x.x() << ", " << x.y() << ", " << x.z()
+            << " m at the last neighbour-list build; " << n_intact << " intact bond(s)";
+    if (n_intact > 0)
+      message << ", the shortest formed at " << shortest << " of the sum of the radii";
+    message << "). The time step is " << dt_ << " s, the computed bound " << limits_.bound << " s ("
+            << limits_.binding << "), the largest step " << limits_.largest
+            << " s; reduce time_step, or check the forces of the scene";
+    throw InstabilityError(message.str());
   }
 
   // Velocity Verlet, second half: v += dt/2 a(t + dt), w += dt/2 alpha(t + dt).
@@ -502,6 +533,7 @@ namespace floe::dem
       archive(n_rebuilds_);
       archive(n_added_);
       archive(n_bonds_added_);
+      archive(n_bonds_refused_);
     });
     archive.section("particles", [&] {
       particles_.archive_state(archive);

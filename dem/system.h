@@ -71,6 +71,15 @@ namespace floe::dem
   /// A bond to form, by the permanent ids of its two particles.
   using BondedPair = std::array<std::uint32_t, 2>;
 
+  /// A pair named for a bond by System::add_particles() is bonded only where its two spheres
+  /// touch to within this fraction of the sum of their radii, apart or overlapping [-]. An
+  /// intact sheet's bonds are strained far less (their failure strain sigma_max / E is about
+  /// 1e-5 in the study's ice), so a pair further off is no longer the lattice's pair: its row has
+  /// broken up. Formed unstrained across that distance, the bond's shear stiffness would act on
+  /// a lever of its length, making a rotational mode stiffer than any of the lattice's by the
+  /// ratio of the lengths, past the time step's bound.
+  constexpr double named_bond_strain_limit = 0.01;
+
   class System
   {
   public:
@@ -96,10 +105,11 @@ namespace floe::dem
 
     /// Adds @p batch's particles to the running scene (an inflow boundary), with new permanent
     /// ids (next_id() onwards, in the batch's order), and forms the bonds @p pairs (permanent
-    /// ids, old or new; a pair with a particle no longer in the system is skipped), each
-    /// unstrained at the pair's present distance. The pairs are named rather than found by the
-    /// formation gap: a running sheet is strained, and a gap of its strain would leave bonds
-    /// out. Their forces count from the next step. After initialize(); they must be of the
+    /// ids, old or new), each unstrained at the pair's present distance. The pairs are named
+    /// rather than found by the formation gap: a running sheet is strained, and a gap of its
+    /// strain would leave bonds out. A pair with a particle no longer in the system, or whose
+    /// spheres are not within named_bond_strain_limit of touching, is refused (counted by
+    /// n_bonds_refused()). Their forces count from the next step. After initialize(); they must be of the
     /// scene's materials, and as far from the rest as the scene's time step allows (the step
     /// is not checked again).
     void add_particles(const ParticleStore &batch, const std::vector<BondedPair> &pairs);
@@ -126,6 +136,8 @@ namespace floe::dem
     std::size_t   n_bonds_initial() const { return n_bonds_initial_; }
     std::size_t   n_particles_added() const { return n_added_; }       ///< by add_particles()
     std::size_t   n_bonds_added() const { return n_bonds_added_; }     ///< by add_particles()
+    /// Pairs add_particles() was asked to bond and did not: a particle gone, or not touching.
+    std::size_t   n_bonds_refused() const { return n_bonds_refused_; }
     bool          has_bonds() const { return bond_model_.has_value(); }
 
     Energy energy() const;
@@ -148,6 +160,9 @@ namespace floe::dem
     void archive_state(StateArchive &archive);
     void archive_scene(StateArchive &archive);
     void kick_and_drift();
+    /// Throws InstabilityError naming the step, the first non-finite particle (where it was, its
+    /// bonds) and the time-step bounds.
+    [[noreturn]] void throw_instability(std::int64_t n_non_finite) const;
     void kick();
     bool needs_rebuild() const;
     void rebuild();
@@ -186,6 +201,7 @@ namespace floe::dem
     std::size_t   n_bonds_initial_ = 0;
     std::size_t   n_added_ = 0;
     std::size_t   n_bonds_added_ = 0;
+    std::size_t   n_bonds_refused_ = 0;
     bool          initialized_ = false;
   };
 } // namespace floe::dem

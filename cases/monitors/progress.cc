@@ -1,6 +1,7 @@
 #include "cases/monitors/progress.h"
 
 #include <cstdio>
+#include <string>
 
 namespace floe::cases
 {
@@ -33,10 +34,13 @@ namespace floe::cases
     const double       seconds = std::chrono::duration<double>(now - start_).count();
     const double       n       = static_cast<double>(system.particles().size());
     const double       rate    = n * static_cast<double>(system.n_steps() - first_step_) / seconds;
-    std::printf("t = %.4f s (%.1f %%), step %llu, %.3g particle-steps/s, broken bonds %zu, lost %zu, about %.0f s "
+    // The inflow's refused bonds only where there are any: a sheet whose back has broken up.
+    const std::string refused =
+      system.n_bonds_refused() > 0 ? ", inflow bonds refused " + std::to_string(system.n_bonds_refused()) : "";
+    std::printf("t = %.4f s (%.1f %%), step %llu, %.3g particle-steps/s, broken bonds %zu, lost %zu%s, about %.0f s "
                 "left\n",
                 system.time(), 100 * system.time() / end_time_, static_cast<unsigned long long>(system.n_steps()),
-                rate, system.broken_bonds().size(), system.n_lost_particles(),
+                rate, system.broken_bonds().size(), system.n_lost_particles(), refused.c_str(),
                 (end_time_ - system.time()) / system.time_step() * n / rate);
     std::fflush(stdout);
   }

@@ -32,6 +32,7 @@ namespace floe::cases
     summary["bonds_broken"]              = system.broken_bonds().size();
     summary["particles_fed"]             = system.n_particles_added();
     summary["bonds_fed"]                 = system.n_bonds_added();
+    summary["bonds_refused"]             = system.n_bonds_refused();
     summary["steps"]                     = system.n_steps();
     summary["dt"]                        = system.time_step();
     summary["simulated_time"]            = system.time();

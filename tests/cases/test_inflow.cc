@@ -2,7 +2,8 @@
 // many rows is the sheet of the full length, particle for particle and bond for bond, and carries
 // a load to its pusher as that sheet does; a window keeps its particle count within one row's
 // worth over several window lengths of drift, intact and drifting as one; a restart goes on
-// feeding as the uninterrupted run does (with a floating pusher).
+// feeding as the uninterrupted run does (with a floating pusher); a row whose back has broken off
+// is not continued from it nor bonded across the gap.
 #include "cases/ice_sheet.h"
 #include "dem/inflow.h"
 #include "dem/system.h"
@@ -239,6 +240,42 @@ TEST(Inflow, EveryRowIsBondedToAStrainedSheet)
   EXPECT_GT(inflow.parameters().batch_bonds.size(), 2 * inflow.parameters().batch.size());
   EXPECT_EQ(system.n_bonds_added(), rows * inflow.parameters().batch_bonds.size());
   EXPECT_TRUE(system.broken_bonds().empty());
+}
+
+TEST(Inflow, ARowWhoseBackHasBrokenOffIsNeitherContinuedNorBondedAcrossTheGap)
+{
+  // A back particle of a floating pusher's row breaks off and sinks before the next feed. The
+  // row is not continued from it (that would put the new particle under the sheet), no bond
+  // is formed across the gap (a lever of its length, stiffer in rotation than the lattice), and
+  // the bond-less pusher particle goes free: it is rubble, not the ice that drives the sheet.
+  cases::IceParameters ice = windowed_ice(0.4);
+  ice.pusher_motion        = dem::Motion::pushed;
+  ice.bonds.tensile_strength = ice.bonds.shear_strength = 1.0e4; // broken at a strain of 1e-5 or so
+  dem::System       system = ice_system(ice);
+  const dem::Inflow inflow = inflow_of(ice);
+  const dem::InflowParameters &rows = inflow.parameters();
+  std::uint32_t lowest = rows.back_ids[0];
+  for (const std::uint32_t id : rows.back_ids)
+    if (system.particles().position[system.slot_of(id)].z() < system.particles().position[system.slot_of(lowest)].z())
+      lowest = id;
+  system.particles().velocity[system.slot_of(lowest)].z() = -1.0; // [m/s]: 5 cm by the next feed
+  run_to(system, inflow, 0.05 / ice.drift_speed + 0.5 * system.time_step());
+  ASSERT_EQ(inflow.n_fed(system), 1u);
+
+  const dem::ParticleStore &p     = system.particles();
+  const std::uint32_t       sunk  = system.slot_of(lowest);
+  ASSERT_NE(sunk, dem::invalid_slot);
+  EXPECT_LT(p.position[sunk].z(), system.particles().position[system.slot_of(rows.next_to_back_ids[0])].z() - 0.02);
+  EXPECT_EQ(p.motion[sunk], dem::Motion::free);
+  EXPECT_GT(system.n_bonds_refused(), 0u);
+  EXPECT_EQ(system.n_bonds_added() + system.n_bonds_refused(), rows.batch_bonds.size());
+  const dem::BondStore &bonds = system.bonds();
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    {
+      const double sum_radii = p.radius[bonds.first[b]] + p.radius[bonds.second[b]];
+      EXPECT_NEAR(1.0 / bonds.inverse_length[b], sum_radii, dem::named_bond_strain_limit * sum_radii)
+        << "bond " << b << " between particles " << p.id[bonds.first[b]] << " and " << p.id[bonds.second[b]];
+    }
 }
 
 TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
