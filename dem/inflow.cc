@@ -113,8 +113,8 @@ namespace floe::dem
   Inflow::release_pusher(System &system) const
   {
     ParticleStore &particles = system.particles();
-    // A driven particle with no intact bond left has broken off the sheet: it is rubble, not the
-    // ice that drives the sheet, and goes free wherever it is.
+    // A pusher particle with no intact bond left has broken off the sheet: it is rubble, not the
+    // ice that drives the sheet, and goes free wherever it is (the side strips stay driven).
     std::vector<bool> bonded(particles.size(), !system.has_bonds());
     const BondStore  &bonds = system.bonds();
     for (std::size_t b = 0; b < bonds.size(); ++b)
@@ -122,8 +122,8 @@ namespace floe::dem
         bonded[bonds.first[b]] = bonded[bonds.second[b]] = true;
     for (std::size_t i = 0; i < particles.size(); ++i)
       if (particles.motion[i] != Motion::free &&
-          (!bonded[i] || (particles.position[i].x() > parameters_.release_x &&
-                          std::abs(particles.position[i].y()) <= parameters_.held_half_width)))
+          std::abs(particles.position[i].y()) <= parameters_.held_half_width &&
+          (!bonded[i] || particles.position[i].x() > parameters_.release_x))
         particles.motion[i] = Motion::free;
   }
 } // namespace floe::dem

@@ -13,7 +13,8 @@
 // the release line become free, so that the pusher strip stays at the boundary instead of
 // drifting with the sheet, and so do those that have lost every bond (broken off, rubble). A
 // pushed row whose back particles are no longer a period apart (the back broken up) gets the
-// lattice's place, and the system bonds only the pairs that touch (System::add_particles()). Particles outside the held band across the drift (driven side strips)
+// lattice's place, and the system bonds only the pairs within named_bond_strain_limit of
+// touching (System::add_particles()). Particles outside the held band across the drift (driven side strips)
 // stay driven. The number fed follows from the system's count of added particles, and the rows'
 // particles from their permanent ids, so a restarted run goes on feeding where the checkpoint
 // left it, with no state of its own.
@@ -68,8 +69,7 @@ namespace floe::dem
     /// row whose back particles have left the system or are no longer a period apart (within
     /// named_bond_strain_limit: the back broken up) keeps the lattice's place.
     void continue_rows(const System &system, std::size_t k, ParticleStore &batch) const;
-    /// Frees the driven particles past the release line (inside the held band) and those with
-    /// no intact bond.
+    /// Frees the driven particles of the held band past the release line or with no intact bond.
     void release_pusher(System &system) const;
 
     InflowParameters parameters_;

@@ -181,6 +181,8 @@ namespace floe::dem
         const std::uint32_t i = slot_of(a), j = slot_of(b);
         if (i == invalid_slot || j == invalid_slot)
           continue;
+        // Not ParallelBondParameters::touches(), the set-up's criterion: a strained sheet's
+        // pairs are apart by more than its formation gap, and some overlap.
         const double sum_radii = particles_.radius[i] + particles_.radius[j];
         const double distance  = (particles_.position[j] - particles_.position[i]).norm();
         if (std::abs(distance - sum_radii) <= named_bond_strain_limit * sum_radii)
@@ -242,8 +244,8 @@ namespace floe::dem
   System::throw_instability(const std::int64_t n_non_finite) const
   {
     const ParticleStore &p = particles_;
-    std::size_t          i = 0;
-    while (i < p.size() && std::isfinite(p.position[i].squaredNorm()))
+    std::size_t          i = 0; // found by the test of kick_and_drift(), so i < p.size()
+    while (std::isfinite((p.position[i] - position_at_build_[i]).squaredNorm()))
       ++i;
     std::size_t n_intact = 0;
     double      shortest = HUGE_VAL;

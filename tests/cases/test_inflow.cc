@@ -265,6 +265,13 @@ TEST(Inflow, ARowWhoseBackHasBrokenOffIsNeitherContinuedNorBondedAcrossTheGap)
   const dem::ParticleStore &p     = system.particles();
   const std::uint32_t       sunk  = system.slot_of(lowest);
   ASSERT_NE(sunk, dem::invalid_slot);
+  // The sunk row's new particle: at the lattice's place, moved by the drift, driven and bonded.
+  const std::size_t j   = std::find(rows.back_ids.begin(), rows.back_ids.end(), lowest) - rows.back_ids.begin();
+  const std::uint32_t fed = system.slot_of(p.next_id() - rows.batch.size() + j);
+  ASSERT_NE(fed, dem::invalid_slot);
+  const Vec3 lattice_place = rows.batch.position[j] + Vec3(ice.drift_speed * system.time(), 0.0, 0.0);
+  EXPECT_LT((p.position[fed] - lattice_place).norm(), 1e-6 * ice.particle_diameter) << p.position[fed].transpose();
+  EXPECT_EQ(p.motion[fed], dem::Motion::pushed);
   EXPECT_LT(p.position[sunk].z(), system.particles().position[system.slot_of(rows.next_to_back_ids[0])].z() - 0.02);
   EXPECT_EQ(p.motion[sunk], dem::Motion::free);
   EXPECT_GT(system.n_bonds_refused(), 0u);
