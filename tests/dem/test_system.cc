@@ -1,5 +1,6 @@
 // The DEM system as a whole: conservation laws (oracles.md, Parallel bond), the contact search
-// against brute force, independence of the thread count, and refusal of bad scenes.
+// against brute force, independence of the thread count, refusal of bad scenes, and what an
+// unstable run names.
 #include "dem/input_error.h"
 #include "dem/system.h"
 #include "dem/wall/plane_wall.h"
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 using namespace floe::dem;
 
@@ -262,4 +264,28 @@ TEST(System, APrescribedParticleKeepsItsVelocityAPushedOneOnlyItsDrift)
   EXPECT_NEAR(velocity(2).z(), -g * t, 1e-12);
   EXPECT_NEAR(position(2).x(), 20 * radius + 0.2 * t, 1e-12);
   EXPECT_NEAR(position(2).z(), -0.5 * g * t * t, 1e-12);
+}
+
+TEST(System, AnUnstableRunNamesItsFirstNonFiniteParticleAndItsBonds)
+{
+  // The centre of a 3 x 3 x 3 block (id 13) goes non-finite: the run stops at that step, naming
+  // it, where it was, and its six bonds, formed touching.
+  System system = bonded_block(block(3, 3, 3, 0.0), 1e-7);
+  system.particles().velocity[system.slot_of(13)].x() = std::nan("");
+  try
+    {
+      system.step();
+      FAIL() << "a non-finite particle went unnoticed";
+    }
+  catch (const InstabilityError &e)
+    {
+      const std::string message = e.what();
+      EXPECT_NE(message.find("unstable run at step 1,"), std::string::npos) << message;
+      EXPECT_NE(message.find("1 particle(s) reached a non-finite position, the first particle 13 (at 0.0123, 0.0123, "
+                             "0.0123 m"),
+                std::string::npos)
+        << message;
+      EXPECT_NE(message.find("6 intact bond(s), the shortest formed at 1 of the sum of the radii"), std::string::npos)
+        << message;
+    }
 }
