@@ -199,6 +199,7 @@ namespace floe::dem
   void
   System::step()
   {
+    n_particle_steps_ += particles_.size();
     kick_and_drift();
     for (Wall &wall : walls_)
       std::visit([&](auto &w) { w.move(dt_); }, wall);
@@ -531,6 +532,7 @@ namespace floe::dem
     archive.section("time", [&] {
       archive(time_);
       archive(n_steps_);
+      archive(n_particle_steps_);
       archive(n_lost_);
       archive(n_rebuilds_);
       archive(n_added_);

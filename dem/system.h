@@ -131,6 +131,9 @@ namespace floe::dem
     double        time_step() const { return dt_; }
     double        time() const { return time_; }
     std::uint64_t n_steps() const { return n_steps_; }
+    /// The particles advanced, summed over the steps: a run's work, whose particle count may
+    /// change (an inflow feeds, rubble leaves).
+    std::uint64_t n_particle_steps() const { return n_particle_steps_; }
     std::size_t   n_lost_particles() const { return n_lost_; }
     std::size_t   n_rebuilds() const { return n_rebuilds_; }
     std::size_t   n_bonds_initial() const { return n_bonds_initial_; }
@@ -196,6 +199,7 @@ namespace floe::dem
     double        time_ = 0.0;
     double        max_displacement_squared_ = 0.0;
     std::uint64_t n_steps_   = 0;
+    std::uint64_t n_particle_steps_ = 0;
     std::size_t   n_lost_    = 0;
     std::size_t   n_rebuilds_ = 0;
     std::size_t   n_bonds_initial_ = 0;

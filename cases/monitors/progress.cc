@@ -19,7 +19,7 @@ namespace floe::cases
       {
         // The first step of this process: a restart counts its speed from here.
         started_ = true, start_ = last_ = now;
-        first_step_ = simulation_.system->n_steps();
+        first_particle_steps_ = simulation_.system->n_particle_steps();
       }
     if (std::chrono::duration<double>(now - last_).count() <= interval_seconds_)
       return;
@@ -33,7 +33,7 @@ namespace floe::cases
     const dem::System &system  = *simulation_.system;
     const double       seconds = std::chrono::duration<double>(now - start_).count();
     const double       n       = static_cast<double>(system.particles().size());
-    const double       rate    = n * static_cast<double>(system.n_steps() - first_step_) / seconds;
+    const double       rate    = static_cast<double>(system.n_particle_steps() - first_particle_steps_) / seconds;
     // The inflow's refused bonds only where there are any: a sheet whose back has broken up.
     const std::string refused =
       system.n_bonds_refused() > 0 ? ", inflow bonds refused " + std::to_string(system.n_bonds_refused()) : "";

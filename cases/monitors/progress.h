@@ -27,6 +27,6 @@ namespace floe::cases
     double            end_time_, interval_seconds_;
     bool              started_ = false;
     Clock::time_point start_, last_;
-    std::uint64_t     first_step_ = 0;
+    std::uint64_t     first_particle_steps_ = 0;
   };
 } // namespace floe::cases

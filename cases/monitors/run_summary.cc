@@ -34,10 +34,11 @@ namespace floe::cases
     summary["bonds_fed"]                 = system.n_bonds_added();
     summary["bonds_refused"]             = system.n_bonds_refused();
     summary["steps"]                     = system.n_steps();
+    summary["particle_steps"]            = system.n_particle_steps();
     summary["dt"]                        = system.time_step();
     summary["simulated_time"]            = system.time();
     summary["wall_seconds"]              = wall;
-    summary["particle_steps_per_second"] = static_cast<double>(system.particles().size()) * system.n_steps() / wall;
+    summary["particle_steps_per_second"] = static_cast<double>(system.n_particle_steps()) / wall;
     summary["lost_particles"]            = system.n_lost_particles();
     summary["energy"]                    = energy();
     summary["structure"]                 = structure();

@@ -11,8 +11,9 @@ is one of the study's, against the study's Table 4. In the sweep's folder it wri
   sweep.json  the same rows, with the command and the reference
   sweep.md    the command and the tables
   sweep.png   the relative error of each quantity against the wall time (log), with error bars
-A row's values and uncertainties are summary.json's own, unrounded (particle-steps: its particles
-times its steps, as its particle_steps_per_second counts them). The one thing computed here is the
+A row's values and uncertainties are summary.json's own, unrounded (particle-steps: its
+particle_steps, the particles advanced summed over the steps; a summary of an older build has
+only its final particles times its steps, which overstates a run whose count grew). The one thing computed here is the
 relative errors, e = x / x_ref - 1 with the uncertainty sqrt(u² + (x / x_ref)² u_ref²) / |x_ref| of
 two independent runs (0 and 0 for the reference itself), the frequency's u half its resolution (as
 floe report has it); and against the study d = x / x_study - 1 with u / |x_study|.
@@ -93,10 +94,12 @@ def run_columns(member):
     """The row's columns of the run itself, from its summary.json."""
     s = member.run.summary if member.run else {}
     particles, steps = s.get("particles"), s.get("steps")
+    particle_steps = s.get("particle_steps",
+                           particles * steps if particles is not None and steps is not None else None)
     status = s.get("status", "unknown (summary.json without status)") if member.run else "no summary.json"
     return {"folder": member.folder, "status": status, "simulated_time_s": s.get("simulated_time"),
             "wall_s": s.get("wall_seconds"),
-            "particle_steps": particles * steps if particles is not None and steps is not None else None,
+            "particle_steps": particle_steps,
             "drift_speed_m_per_s": member.run.drift_speed if member.run else None,
             "study_speed_m_per_s": member.run.study_speed if member.run else None}
 

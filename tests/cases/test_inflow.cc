@@ -299,10 +299,12 @@ TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
   dem::System       system = ice_system(ice, front + 0.01);
   const dem::Inflow inflow = inflow_of(ice);
   const std::size_t n0 = system.particles().size(), batch = inflow.parameters().batch.size();
-  std::size_t low = n0, high = n0;
+  std::size_t   low = n0, high = n0;
+  std::uint64_t particle_steps = 0; // the particles each step advances, as the feed changes them
   const double end = 3.0 * window / ice.drift_speed;
   while (system.time() < end)
     {
+      particle_steps += system.particles().size();
       system.step();
       inflow.feed(system);
       low  = std::min(low, system.particles().size());
@@ -312,6 +314,7 @@ TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
   EXPECT_GE(low + 2 * batch, n0);
   EXPECT_LE(high, n0 + 2 * batch);
   EXPECT_GT(system.n_lost_particles(), n0); // the first sheet has gone
+  EXPECT_EQ(system.n_particle_steps(), particle_steps);
   EXPECT_TRUE(system.broken_bonds().empty());
   double worst_speed = 0.0, back = HUGE_VAL;
   const dem::ParticleStore &p = system.particles();
