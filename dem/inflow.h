@@ -14,8 +14,8 @@
 // drifting with the sheet, and so do those that have lost every bond (broken off, rubble). A
 // pushed row whose back particles are no longer a period apart (the back broken up) gets the
 // lattice's place, and the system bonds only the pairs within named_bond_strain_limit of
-// touching (System::add_particles()). Particles outside the held band across the drift (driven side strips)
-// stay driven. The number fed follows from the system's count of added particles, and the rows'
+// touching (System::add_particles()). Particles outside the held band across the drift (driven
+// side strips) stay driven. The number fed follows from the system's count of added particles, and the rows'
 // particles from their permanent ids, so a restarted run goes on feeding where the checkpoint
 // left it, with no state of its own.
 #include "dem/particles.h"

@@ -109,8 +109,8 @@ namespace floe::dem
     /// rather than found by the formation gap: a running sheet is strained, and a gap of its
     /// strain would leave bonds out. A pair with a particle no longer in the system, or whose
     /// spheres are not within named_bond_strain_limit of touching, is refused (counted by
-    /// n_bonds_refused()). Their forces count from the next step. After initialize(); they must be of the
-    /// scene's materials, and as far from the rest as the scene's time step allows (the step
+    /// n_bonds_refused()). Their forces count from the next step. After initialize(); they
+    /// must be of the scene's materials, and as far from the rest as the scene's time step allows (the step
     /// is not checked again).
     void add_particles(const ParticleStore &batch, const std::vector<BondedPair> &pairs);
 

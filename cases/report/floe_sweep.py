@@ -13,8 +13,8 @@ is one of the study's, against the study's Table 4. In the sweep's folder it wri
   sweep.png   the relative error of each quantity against the wall time (log), with error bars
 A row's values and uncertainties are summary.json's own, unrounded (particle-steps: its
 particle_steps, the particles advanced summed over the steps; a summary of an older build has
-only its final particles times its steps, which overstates a run whose count grew). The one thing computed here is the
-relative errors, e = x / x_ref - 1 with the uncertainty sqrt(u² + (x / x_ref)² u_ref²) / |x_ref| of
+only its final particles times its steps, which overstates a run whose count grew). The one
+thing computed here is the relative errors, e = x / x_ref - 1 with the uncertainty sqrt(u² + (x / x_ref)² u_ref²) / |x_ref| of
 two independent runs (0 and 0 for the reference itself), the frequency's u half its resolution (as
 floe report has it); and against the study d = x / x_study - 1 with u / |x_study|.
 
