@@ -1,6 +1,9 @@
 #include "cases/command_line.h"
 
+#include "cases/parameters/declared_entries.h"
 #include "dem/input_error.h"
+
+#include <deal.II/base/config.h>
 
 #include <filesystem>
 
@@ -13,7 +16,8 @@ namespace floe::cases
                               " | floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T]"
                               " [--set ...] [-o DIR]"
                               " | floe sweep SCENE.prm --vary \"section/key=v1,v2,...\" [--vary ...] [--grid]"
-                              " [--reference K] [--set ...] [-o DIR]";
+                              " [--reference K] [--set ...] [-o DIR]"
+                              " | floe report DIR [DIR ...] | floe parameters [SCENE.prm] [--set ...]";
 
     /// The number after @p option.
     double
@@ -42,6 +46,15 @@ namespace floe::cases
                             usage);
     }
 
+    /// Whether @p option, which takes a value, belongs to @p c's command.
+    bool
+    takes_value(const std::string &option, const CommandLine &c)
+    {
+      return option == "--set" || (option == "-o" && !c.restart && c.command != "parameters") ||
+             (c.command == "calibrate" && (option == "--target-flexural-strength" || option == "--tolerance")) ||
+             (c.command == "sweep" && (option == "--vary" || option == "--reference"));
+    }
+
     /// The options after the scene (or the restart's folder), from argv[@p first].
     void
     parse_options(int argc, char **argv, const int first, CommandLine &c)
@@ -54,22 +67,25 @@ namespace floe::cases
               c.grid = true;
               continue;
             }
+          if (!takes_value(option, c))
+            throw dem::InputError((option.rfind('-', 0) == 0 ? "unknown option '" + option + "'"
+                                                             : "unexpected argument '" + option + "' (one scene at a time)") +
+                                  " for floe " + c.command + "; " + usage);
           if (k + 1 >= argc)
             throw dem::InputError("option '" + option + "' needs a value; " + usage);
+          const std::string value = argv[++k];
           if (option == "--set")
-            c.overrides.push_back(argv[++k]);
-          else if (option == "-o" && !c.restart)
-            c.output = argv[++k];
-          else if (option == "--target-flexural-strength" && c.command == "calibrate")
-            c.target_flexural_strength = number(option, argv[++k]);
-          else if (option == "--tolerance" && c.command == "calibrate")
-            c.tolerance = number(option, argv[++k]);
-          else if (option == "--vary" && c.command == "sweep")
-            c.varied.push_back(argv[++k]);
-          else if (option == "--reference" && c.command == "sweep")
-            c.reference = index(option, argv[++k]);
+            c.overrides.push_back(value);
+          else if (option == "-o")
+            c.output = value;
+          else if (option == "--target-flexural-strength")
+            c.target_flexural_strength = number(option, value);
+          else if (option == "--tolerance")
+            c.tolerance = number(option, value);
+          else if (option == "--vary")
+            c.varied.push_back(value);
           else
-            throw dem::InputError("unknown option '" + option + "'; " + usage);
+            c.reference = index(option, value);
         }
     }
   } // namespace
@@ -77,14 +93,23 @@ namespace floe::cases
   CommandLine
   parse_command_line(int argc, char **argv)
   {
-    if (argc < 3)
-      throw dem::InputError(usage);
     CommandLine c;
-    c.command    = argv[1];
-    c.scene_file = argv[2];
-    if (c.command != "run" && c.command != "check" && c.command != "calibrate" && c.command != "sweep")
-      throw dem::InputError("unknown command '" + c.command + "'; " + usage);
-    int first_option = 3;
+    c.command = argc >= 2 ? argv[1] : "";
+    if (c.command == "--help" || c.command == "-h" || c.command == "help" || c.command == "--version" ||
+        c.command == "version")
+      {
+        c.command = c.command.find("version") != std::string::npos ? "version" : "help";
+        return c;
+      }
+    if (c.command != "run" && c.command != "check" && c.command != "calibrate" && c.command != "sweep" &&
+        c.command != "parameters")
+      throw dem::InputError((c.command.empty() ? "no command" : "unknown command '" + c.command + "'") + "; " +
+                            usage + "; floe --help says more");
+    int first_option = 2;
+    if (argc > 2 && (c.command != "parameters" || argv[2][0] != '-'))
+      c.scene_file = argv[first_option++];
+    else if (c.command != "parameters")
+      throw dem::InputError("floe " + c.command + " needs a scene; " + usage);
     if (c.scene_file == "--restart")
       {
         if (argc < 4 || c.command != "run")
@@ -94,9 +119,14 @@ namespace floe::cases
         c.scene_file = (std::filesystem::path(c.output) / "scene.prm").string();
         first_option = 4;
       }
+    if (c.command == "parameters")
+      {
+        parse_options(argc, argv, first_option, c);
+        return c;
+      }
     parse_options(argc, argv, first_option, c);
     for (const std::string &o : c.overrides)
-      if (c.restart && o.rfind("Run/", 0) != 0)
+      if (c.restart && normalized_path(o).rfind("Run/", 0) != 0)
         throw dem::InputError("override '" + o + "': a restart continues the run's own scene; only Run/... "
                               "(the end time, output intervals) may change");
     if (c.command == "sweep" && c.varied.empty())
@@ -105,5 +135,42 @@ namespace floe::cases
       c.output = "out/" + std::filesystem::path(c.scene_file).stem().string() +
                  (c.command == "calibrate" ? "-calibration" : c.command == "sweep" ? "-sweep" : "");
     return c;
+  }
+
+  std::string
+  help_text()
+  {
+    return "floe: level ice, a sheet of bonded spheres, drifting against a cone on a shaft (rigid, elastic\n"
+           "or modal), and the four-point bending test that calibrates the ice's bond strength.\n"
+           "\n"
+           "  floe run SCENE.prm [--set section/key=value ...] [-o DIR]\n"
+           "      runs the scene into DIR (default out/<scene name>): forces, summary.json, report.md,\n"
+           "      VTK for ParaView, checkpoints. SIGINT or SIGTERM writes a checkpoint and stops.\n"
+           "  floe run --restart DIR [--set \"Run/end time=T\"]\n"
+           "      continues the run in DIR from its checkpoint (only Run/... may change)\n"
+           "  floe check SCENE.prm [--set ...]\n"
+           "      reads the scene and prints what it would build, its time step and expected run time\n"
+           "  floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T] [--set ...] [-o DIR]\n"
+           "      a four-point bending scene: the bond strength that gives the flexural strength SIGMA [Pa]\n"
+           "  floe sweep SCENE.prm --vary \"section/key=v1,v2,...\" [--vary ...] [--grid] [--reference K]\n"
+           "             [--set ...] [-o DIR]\n"
+           "      runs the scene over the values, each into its own folder, and tabulates their results\n"
+           "  floe report DIR [DIR ...] [-o DIR]\n"
+           "      writes report.md and the figures of finished runs again\n"
+           "  floe parameters [SCENE.prm] [--set ...]\n"
+           "      prints every parameter of the scene's kind with its documentation, valid values,\n"
+           "      default and the scene's value: a .prm file to start a scene from\n"
+           "  floe --help | floe --version\n"
+           "\n"
+           "--set takes a parameter's path as a scene file nests it, spaces allowed: --set \"Ice/drift speed = 0.2\".\n"
+           "Exit status: 0 done; 1 an error of the program or the machine; 2 an input error (nothing\n"
+           "written); 3 the run became unstable (what it wrote is kept); 4 a calibration that did not\n"
+           "converge; 128 + the signal when interrupted (a checkpoint written).\n";
+  }
+
+  std::string
+  version_text()
+  {
+    return std::string("floe ") + FLOE_VERSION + ", deal.II " + DEAL_II_PACKAGE_VERSION;
   }
 } // namespace floe::cases

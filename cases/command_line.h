@@ -8,6 +8,8 @@
 //   floe sweep SCENE.prm --vary "section/key=v1,v2,..." [--vary ...] [--grid] [--reference K]
 //              [--set section/key=value ...] [-o DIR]
 //     (the scene over the values, each run in its own folder, and their table: cases/sweep.h)
+//   floe parameters [SCENE.prm] [--set ...]   (every parameter, documented: parameter_listing.h)
+//   floe --help | floe --version
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -16,7 +18,7 @@ namespace floe::cases
 {
   struct CommandLine
   {
-    std::string              command;    ///< run | check | calibrate | sweep
+    std::string              command;    ///< run | check | calibrate | sweep | parameters | help | version
     std::string              scene_file; ///< for a restart: DIR/scene.prm
     std::string              output;     ///< the output folder (default out/<scene name>)
     std::vector<std::string> overrides;  ///< "section/key=value"
@@ -34,4 +36,10 @@ namespace floe::cases
   /// out/<scene name>-sweep). A sweep needs at least one --vary; the range of --reference is the
   /// sweep's to check (it knows its members).
   CommandLine parse_command_line(int argc, char **argv);
+
+  /// What `floe --help` prints: every command, what it does and its options.
+  std::string help_text();
+
+  /// What `floe --version` prints: floe's version and deal.II's.
+  std::string version_text();
 } // namespace floe::cases

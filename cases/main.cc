@@ -8,6 +8,8 @@
 //   floe report DIR [DIR ...] [-o DIR]
 //   floe sweep SCENE.prm --vary "section/key=v1,v2,..." [--vary ...] [--grid] [--reference K]
 //              [--set section/key=value ...] [-o DIR]
+//   floe parameters [SCENE.prm] [--set ...]
+//   floe --help | floe --version
 // A scene's top-level entry `scene` says its kind: cone (the default) or four-point bending
 // (cases/bending/bending_command.h).
 //
@@ -17,6 +19,7 @@
 // written). A sweep exits with its first member's status that is not 0 (cases/sweep.h).
 #include "cases/bending/bending_command.h"
 #include "cases/command_line.h"
+#include "cases/parameters/parameter_listing.h"
 #include "cases/parameters/scene_kind.h"
 #include "cases/report.h"
 #include "cases/run.h"
@@ -61,6 +64,16 @@ main(int argc, char **argv)
       if (argc >= 2 && std::string(argv[1]) == "report")
         return cases::write_reports(argc - 2, argv + 2);
       const cases::CommandLine c = cases::parse_command_line(argc, argv);
+      if (c.command == "help" || c.command == "version")
+        {
+          std::cout << (c.command == "help" ? cases::help_text() : cases::version_text() + "\n");
+          return 0;
+        }
+      if (c.command == "parameters")
+        {
+          cases::print_parameters(c.scene_file, c.overrides, std::cout);
+          return 0;
+        }
       return c.command == "sweep" ? cases::run_sweep(c) : check_or_run(c);
     }
   catch (const std::exception &e)

@@ -28,6 +28,9 @@ namespace floe::cases
     coupling::CouplingParameters coupling;
     AnalysisParameters           analysis;
 
+    /// Declares every parameter of a cone scene in @p prm (its defaults, ranges and documents).
+    static void declare(dealii::ParameterHandler &prm);
+
     /// Declares every parameter in @p prm, reads @p file, then applies the "section/key=value"
     /// @p overrides. Throws dem::InputError (the structure's own checks: structure::ParameterError)
     /// naming the parameter on any bad value.

@@ -113,15 +113,21 @@ namespace floe::cases::bending
                                  : loading.max_pin_displacement / loading.pin_speed / default_samples;
   }
 
-  BendingParameters
-  BendingParameters::read(const std::string &file, const std::vector<std::string> &overrides,
-                          dealii::ParameterHandler &prm)
+  void
+  BendingParameters::declare(dealii::ParameterHandler &prm)
   {
     const BendingParameters d;
     declare_scene_kind(prm);
     declare_beam(prm, d.beam);
     declare_loading(prm, d.loading);
     declare_run(prm, d.run);
+  }
+
+  BendingParameters
+  BendingParameters::read(const std::string &file, const std::vector<std::string> &overrides,
+                          dealii::ParameterHandler &prm)
+  {
+    declare(prm);
     read_scene_file(prm, file, overrides);
     require_scene_kind(prm, SceneKind::four_point_bending);
     BendingParameters p;

@@ -65,6 +65,9 @@ namespace floe::cases::bending
     LoadingParameters loading;
     TestRunParameters run;
 
+    /// Declares the scene kind and every entry of a four-point bending scene in @p prm.
+    static void declare(dealii::ParameterHandler &prm);
+
     /// Declares the scene kind and every entry in @p prm, reads @p file (none when empty), then
     /// the "section/key=value" @p overrides. Throws dem::InputError naming the parameter (as in
     /// the scene file: "Loading/span") with its value and valid range.

@@ -4,11 +4,15 @@
 #include "cases/parameters/scene_file.h"
 
 #include "cases/parameters/coupling_topic.h"
+#include "cases/parameters/declared_entries.h"
 #include "cases/parameters/entries.h"
 #include "cases/parameters/scene_kind.h"
 #include "cases/scene.h"
 #include "dem/input_error.h"
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <utility>
 
@@ -44,21 +48,19 @@ namespace floe::cases
     const std::pair<const char *, const char *> moved_parameters[] = {
       {"Structure/steps per exchange", "Coupling/steps per exchange"}};
 
-    /// @p message, with where a parameter went if the message says it is not declared and it
-    /// moved: an override names its whole path, a scene file's line only the key.
+    /// Why @p path is not a parameter of @p declared, and the name the user likely meant: the
+    /// first of its sections that does not exist, or the entry, with the nearest declared one.
     std::string
-    with_moves(std::string message)
+    not_declared(const std::string &path, const DeclaredEntries &declared)
     {
-      if (message.find("declared") == std::string::npos)
-        return message;
       for (const auto &[old_path, new_path] : moved_parameters)
-        {
-          const std::string key = std::string(old_path).substr(std::string(old_path).rfind('/') + 1);
-          if (message.find(std::string("override '") + old_path) != std::string::npos ||
-              message.find("<" + key + ">") != std::string::npos)
-            message += std::string(" ('") + old_path + "' is now '" + new_path + "')";
-        }
-      return message;
+        if (path == old_path)
+          return "'" + path + "' is now '" + new_path + "'";
+      for (auto slash = path.find('/'); slash != std::string::npos; slash = path.find('/', slash + 1))
+        if (!declared.has_section(path.substr(0, slash)))
+          return "there is no section '" + path.substr(0, slash) + "'; the nearest is '" +
+                 declared.nearest_section(path.substr(0, slash)) + "'";
+      return "'" + path + "' is not a parameter; the nearest is '" + declared.nearest_entry(path) + "'";
     }
 
     /// The subsections and the key of "section/subsection/key".
@@ -74,26 +76,108 @@ namespace floe::cases
       return {sections, path};
     }
 
-    /// Sets "section/subsection/key=value" in @p prm.
+    /// Sets "section/subsection/key=value" in @p prm; spaces around the parts are allowed, as in
+    /// a .prm file.
     void
-    apply_override(dealii::ParameterHandler &prm, const std::string &o)
+    apply_override(dealii::ParameterHandler &prm, const DeclaredEntries &declared, const std::string &o)
     {
       const auto equal = o.find('=');
       if (equal == std::string::npos)
         throw dem::InputError("override '" + o + "' is not of the form section/key=value");
-      const auto [sections, key] = split_path(o.substr(0, equal));
+      const std::string path = normalized_path(o.substr(0, equal));
+      if (!declared.has_entry(path))
+        throw dem::InputError("override '" + o + "': " + not_declared(path, declared));
+      const auto [sections, key] = split_path(path);
       for (const std::string &section : sections)
         prm.enter_subsection(section);
       try
         {
-          prm.set(key, o.substr(equal + 1));
+          prm.set(key, normalized_path(o.substr(equal + 1)));
         }
       catch (const std::exception &e)
         {
-          throw dem::InputError(with_moves("override '" + o + "': " + what_deal_ii_says(e)));
+          throw dem::InputError("override '" + o + "': " + what_deal_ii_says(e));
         }
       for (std::size_t depth = 0; depth < sections.size(); ++depth)
         prm.leave_subsection();
+    }
+
+    /// The logical lines of a .prm file as deal.II reads them: comments cut, a line ending in a
+    /// backslash joined to the next without its leading spaces, blank lines dropped; with the
+    /// number of each one's first line.
+    std::vector<std::pair<int, std::string>>
+    scene_lines(const std::string &file)
+    {
+      std::ifstream                            in(file);
+      std::vector<std::pair<int, std::string>> lines;
+      std::string                              line, logical;
+      int                                      number = 0, first = 0;
+      while (std::getline(in, line))
+        {
+          ++number;
+          if (logical.empty())
+            first = number;
+          const auto hash = line.find('#');
+          if (hash != std::string::npos && (hash == 0 || line[hash - 1] != '\\'))
+            line.erase(hash);
+          // A continued line's leading spaces go, as deal.II reads it.
+          const std::string part = logical.empty() ? line : line.substr(std::min(line.size(), line.find_first_not_of(" \t")));
+          if (!part.empty() && part.back() == '\\')
+            {
+              logical += part.substr(0, part.size() - 1);
+              continue;
+            }
+          logical += part;
+          if (logical.find_first_not_of(" \t\r") != std::string::npos)
+            lines.emplace_back(first, logical);
+          logical.clear();
+        }
+      return lines;
+    }
+
+    /// Refuses a scene that is missing, not a regular file, or sets nothing (an empty file would
+    /// run every default).
+    void
+    require_scene_file(const std::string &file)
+    {
+      namespace fs = std::filesystem;
+      if (!fs::exists(file))
+        throw dem::InputError("scene '" + file + "' does not exist");
+      if (!fs::is_regular_file(file))
+        throw dem::InputError("scene '" + file + "' is " + (fs::is_directory(file) ? "a directory" : "not a file") +
+                              ", not a scene file (.prm)");
+      if (scene_lines(file).empty())
+        throw dem::InputError("scene '" + file + "' sets no parameter; an empty scene would run every default");
+    }
+
+    /// Refuses a subsection or an entry of @p file that @p declared does not hold, naming the line
+    /// and the nearest declared name (deal.II's own message gives no suggestion).
+    void
+    require_declared(const std::string &file, const DeclaredEntries &declared)
+    {
+      std::vector<std::string> sections; // "Ice", "Ice/Bonds", ...: those entered
+      for (const auto &[number, text] : scene_lines(file))
+        {
+          std::istringstream words(text);
+          std::string        word, rest;
+          words >> word;
+          std::getline(words, rest);
+          const std::string prefix = sections.empty() ? "" : sections.back() + "/";
+          std::string       unknown;
+          if (word == "subsection")
+            {
+              sections.push_back(prefix + normalized_path(rest));
+              if (!declared.has_section(sections.back()))
+                unknown = sections.back() + "/";
+            }
+          else if (word == "end" && !sections.empty())
+            sections.pop_back();
+          else if (word == "set" && !declared.has_entry(prefix + normalized_path(rest.substr(0, rest.find('=')))))
+            unknown = prefix + normalized_path(rest.substr(0, rest.find('=')));
+          if (!unknown.empty())
+            throw dem::InputError("scene '" + file + "', line " + std::to_string(number) + ": " +
+                                  not_declared(unknown, declared));
+        }
     }
   } // namespace
 
@@ -108,12 +192,18 @@ namespace floe::cases
   read_scene_file(dealii::ParameterHandler &prm, const std::string &file, const std::vector<std::string> &overrides,
                   const bool skip_undeclared)
   {
+    const DeclaredEntries declared(prm);
     try
       {
         if (!file.empty())
-          prm.parse_input(file, "", skip_undeclared);
+          {
+            require_scene_file(file);
+            if (!skip_undeclared)
+              require_declared(file, declared);
+            prm.parse_input(file, "", skip_undeclared);
+          }
         for (const std::string &o : overrides)
-          apply_override(prm, o);
+          apply_override(prm, declared, o);
       }
     catch (const dem::InputError &)
       {
@@ -121,12 +211,12 @@ namespace floe::cases
       }
     catch (const std::exception &e)
       {
-        throw dem::InputError(with_moves("scene '" + file + "': " + what_deal_ii_says(e)));
+        throw dem::InputError("scene '" + file + "': " + what_deal_ii_says(e));
       }
   }
 
-  Scene
-  Scene::read(const std::string &file, const std::vector<std::string> &overrides, dealii::ParameterHandler &prm)
+  void
+  Scene::declare(dealii::ParameterHandler &prm)
   {
     declare_scene_kind(prm);
     RunParameters::declare(prm);
@@ -135,6 +225,12 @@ namespace floe::cases
     StructureParameters::declare(prm);
     CouplingTopic::declare(prm);
     AnalysisParameters::declare(prm);
+  }
+
+  Scene
+  Scene::read(const std::string &file, const std::vector<std::string> &overrides, dealii::ParameterHandler &prm)
+  {
+    declare(prm);
     read_scene_file(prm, file, overrides);
     require_scene_kind(prm, SceneKind::cone);
     Scene scene;

@@ -1,7 +1,7 @@
 # The cases' units (GoogleTest, against floe_cases), and end-to-end tests of the floe executable.
 floe_test_folder(cases MPI_MAIN LIBS floe_cases)
-# The bending tests read the scene files they test.
-foreach(name cases_test_bending cases_test_long_bending)
+# The bending tests and the reader's read the scene files they test.
+foreach(name cases_test_bending cases_test_long_bending cases_test_scene_reader)
   if(TARGET ${name})
     target_compile_definitions(${name} PRIVATE FLOE_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   endif()

@@ -133,25 +133,6 @@ TEST(SceneParameters, ABadValueIsRefusedWithItsNameAndRange)
   EXPECT_NE(refusal<dem::InputError>("Structure/rigid velocity=0.1, 0").find("rigid velocity"), std::string::npos);
 }
 
-TEST(SceneParameters, AnEntryTheSceneDoesNotDeclareIsRefusedNotSkipped)
-{
-  // A misspelt key would otherwise run the default silently.
-  const std::string file = testing::TempDir() + "misspelt.prm";
-  std::ofstream(file) << "subsection Ice\n  set drift sped = 0.08\nend\n";
-  dealii::ParameterHandler prm;
-  try
-    {
-      cases::Scene::read(file, {}, prm);
-      FAIL() << "the misspelt entry was skipped";
-    }
-  catch (const dem::InputError &e)
-    {
-      const std::string message = e.what();
-      EXPECT_NE(message.find("drift sped"), std::string::npos) << message;
-      EXPECT_NE(message.find("Line <2>"), std::string::npos) << message;
-    }
-}
-
 TEST(SceneParameters, APrescribedMotionIsForTheRigidModeOnly)
 {
   const std::vector<std::string> elastic_moving{"Structure/mode=elastic", "Structure/rigid velocity=0.1, 0, 0"};

@@ -1,0 +1,37 @@
+#pragma once
+// The entries and sections a ParameterHandler declares, as "section/subsection/key" paths, and
+// the nearest of them to a path that is not declared: what lets the scene reader refuse a
+// misspelt key or section with the name the user meant, as a compiler suggests an identifier.
+#include <set>
+#include <string>
+
+namespace dealii
+{
+  class ParameterHandler;
+}
+
+namespace floe::cases
+{
+  class DeclaredEntries
+  {
+  public:
+    /// Every entry and section that @p prm declares now.
+    explicit DeclaredEntries(const dealii::ParameterHandler &prm);
+
+    bool has_entry(const std::string &path) const;
+    bool has_section(const std::string &path) const;
+
+    /// The declared entry (or, with @p section, the section) whose path is nearest to @p path in
+    /// edit distance, ignoring case; ties go to the first in alphabetical order.
+    std::string nearest_entry(const std::string &path) const;
+    std::string nearest_section(const std::string &path) const;
+
+  private:
+    std::set<std::string> entries_;
+    std::set<std::string> sections_;
+  };
+
+  /// "section/subsection/key" with the spaces around each part and around the slashes removed,
+  /// as a .prm file's "set key = value" is read: "Ice / drift speed " is "Ice/drift speed".
+  std::string normalized_path(const std::string &path);
+} // namespace floe::cases
