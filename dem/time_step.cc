@@ -42,6 +42,30 @@ namespace floe::dem
       return shortest;
     }
 
+    /// The edge of velocity Verlet moves from omega dt = 2 to 2 (sqrt(1 + z^2) - z) for a mode of
+    /// damping ratio z (Belytschko). The bonds' dashpots, 2 zeta sqrt(k m*) beside each spring
+    /// k, are nearly stiffness-proportional (C = beta K with beta = 2 zeta / omega_b, omega_b =
+    /// sqrt(k / m*) a spring's own frequency), so a mode omega is damped at about zeta omega /
+    /// omega_b: the top mode most. Taken with the shear's omega_b, the lowest of a bond's four
+    /// springs, over the intact bonds, z bounds the top mode's ratio. Returns the factor
+    /// sqrt(1 + z^2) - z [-] (1 without damping).
+    double
+    damped_edge_factor(const ParticleStore &p, const BondStore &bonds, const double omega_max)
+    {
+      const double zeta = bonds.parameters().damping_ratio;
+      if (zeta == 0.0)
+        return 1.0;
+      double slowest = 0.0; // the largest 1 / omega_b = sqrt(m* / k_s) [s]
+      for (std::size_t b = 0; b < bonds.size(); ++b)
+        if (bonds.state[b] == BondState::intact)
+          {
+            const double reduced_mass = 1.0 / (p.inverse_mass[bonds.first[b]] + p.inverse_mass[bonds.second[b]]);
+            slowest = std::max(slowest, std::sqrt(reduced_mass / bonds.stiffness(b, p).shear));
+          }
+      const double z = zeta * omega_max * slowest;
+      return std::sqrt(1.0 + z * z) - z;
+    }
+
     /// omega_max of the intact bonds [rad/s]: the Lanczos estimate with its safety factor, never
     /// above the rigorous bound.
     double
@@ -75,19 +99,23 @@ namespace floe::dem
       },
       materials.pairs());
     if (bonds && bonds->n_intact() > 0)
-      limits.bond = 2.0 / bond_frequency(p, *bonds);
+      {
+        const double omega_max = bond_frequency(p, *bonds);
+        limits.bond            = 2.0 * damped_edge_factor(p, *bonds, omega_max) / omega_max;
+      }
 
     const std::pair<double, std::string> candidates[] = {
       {rayleigh_fraction * limits.rayleigh, "Rayleigh (0.2 dt_R)"},
       {contact_time_fraction * limits.contact, contact_name},
-      {bond_fraction * limits.bond, "bond stiffness (0.5 * 2/omega_max)"}};
+      {bond_fraction * limits.bond, "bond stiffness (0.5 * the edge 2/omega_max)"}};
     for (const auto &[value, name] : candidates)
       if (value < limits.bound)
         {
           limits.bound   = value;
           limits.binding = name;
         }
-    // The rules' limits as in the bound, the bonds' at the undamped lattice's edge itself.
+    // The rules' limits as in the bound, the bonds' at the lattice's edge itself (the damped
+    // edge where the bonds have dashpots).
     limits.largest = std::min({rayleigh_fraction * limits.rayleigh, contact_time_fraction * limits.contact,
                                limits.bond});
     return limits;
@@ -99,7 +127,7 @@ namespace floe::dem
     std::ostringstream line;
     line.precision(4);
     line << "time step " << dt << " s (limits: Rayleigh " << rayleigh << " s, " << contact_time_name
-         << " " << contact << " s, bond 2/omega " << bond << " s; bound " << bound << " s from the "
+         << " " << contact << " s, bond edge 2/omega_max " << bond << " s; bound " << bound << " s from the "
          << binding << " limit; a step in seconds may go up to " << largest << " s)";
     if (dt > bound)
       line << "\nwarning: the time step is past the bound, closer to the edge of stability "
@@ -116,7 +144,7 @@ namespace floe::dem
     std::ostringstream message;
     message << "parameter 'time_step' = " << dt << " s exceeds the largest step " << largest
             << " s (Rayleigh dt_R = " << rayleigh << " s, " << contact_time_name << " = " << contact
-            << " s, bond 2/omega_max = " << bond << " s; the default steps are fractions of the bound "
+            << " s, bond edge 2/omega_max = " << bond << " s; the default steps are fractions of the bound "
             << bound << " s set by the " << binding << " limit); use a time step in (0, " << largest
             << "] s";
     throw InputError(message.str());

@@ -36,7 +36,9 @@ namespace floe::dem
     double contact  = HUGE_VAL;
     std::string contact_time_name = "Hertz t_H"; ///< the law and the symbol of `contact`
     /// 2 / omega_max of the bonded lattice, omega_max 1.05 x the Lanczos estimate and at most the
-    /// bond-by-bond bound (dem/bond/bond_frequency.h) [s]; infinite without intact bonds
+    /// bond-by-bond bound (dem/bond/bond_frequency.h), times sqrt(1 + z^2) - z for damped bonds
+    /// (z the top mode's damping ratio, zeta omega_max / omega_b: time_step.cc) [s]; infinite
+    /// without intact bonds
     double bond     = HUGE_VAL;
     double bound    = HUGE_VAL; ///< the step of a fraction of 1 (`time_step_fraction`) [s]
     std::string binding;        ///< which limit sets the bound

@@ -93,6 +93,9 @@ namespace floe::cases
                       dealii::Patterns::Selection("signed|absolute"),
                       "the normal force in sigma = F_n / A + |M_b| Rb / I: signed (Potyondy & Cundall: "
                       "compression lowers sigma) or absolute, |F_n| (the study's Eq. 8)");
+    prm.declare_entry("damping ratio", default_text(defaults.damping_ratio), Double(0, 1),
+                      "zeta [-]: a dashpot 2 zeta sqrt(k m*) beside each of the bond's springs (normal, shear, "
+                      "bending, twist); 0, the elastic bond of Potyondy & Cundall");
     prm.leave_subsection();
   }
 
@@ -106,6 +109,7 @@ namespace floe::cases
     bonds.shear_strength        = prm.get_double("shear strength");
     bonds.radius_ratio          = prm.get_double("radius ratio");
     bonds.absolute_normal_force = prm.get("failure criterion") == "absolute";
+    bonds.damping_ratio         = prm.get_double("damping ratio");
     prm.leave_subsection();
   }
 } // namespace floe::cases

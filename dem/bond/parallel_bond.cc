@@ -227,6 +227,7 @@ namespace floe::dem
       const double tensile_strength = parameters.tensile_strength;
       const double shear_strength   = parameters.shear_strength;
       const bool   absolute_normal_force = parameters.absolute_normal_force;
+      const double damping_ratio    = parameters.damping_ratio;
 #pragma GCC ivdep
       for (std::size_t k = 0; k < n; ++k)
         {
@@ -288,10 +289,29 @@ namespace floe::dem
           set_interleaved(bending_moment, k, bending_on_j);
           twisting_moment[k] = twist_on_j;
 
-          const LaneVec3 moment_on_j = twist_on_j * normal + bending_on_j;
-          const LaneVec3 force_on_j  = shear_on_j - (intact ? normal_force : 0.0) * normal;
+          // The bond's dashpots (ParallelBondParameters::damping_ratio): against the relative
+          // velocity and spin at its centre, each 2 zeta sqrt(k m*) of its spring k, with the pair's
+          // reduced mass m* (I* for the moments, I = 0.4 m R^2). They stay out of the failure loads.
+          const double reduced_mass = 1.0 / (lanes.inverse_mass_i[k] + lanes.inverse_mass_j[k]);
+          const double reduced_inertia =
+            0.4 / (lanes.inverse_mass_i[k] / (radius_i * radius_i) + lanes.inverse_mass_j[k] / (radius_j * radius_j));
+          const double   twice_zeta    = intact ? 2.0 * damping_ratio : 0.0;
+          const LaneVec3 velocity_of_j = motion_of_j * (1.0 / dt);
+          const LaneVec3 spin_of_j     = rotation_of_j * (1.0 / dt);
+          const double   normal_speed  = velocity_of_j.dot(normal);
+          const double   twist_speed   = spin_of_j.dot(normal);
+          const LaneVec3 damping_shear =
+            (twice_zeta * std::sqrt(shear_k * reduced_mass)) * (normal_speed * normal - velocity_of_j);
+          const LaneVec3 damping_moment =
+            (twice_zeta * std::sqrt(0.25 * axial * rb_squared * reduced_inertia)) * (twist_speed * normal - spin_of_j) -
+            (twice_zeta * std::sqrt(0.5 * shear_k * rb_squared * reduced_inertia) * twist_speed) * normal;
+          const double damping_normal = -twice_zeta * std::sqrt(axial * reduced_mass) * normal_speed;
+
+          const LaneVec3 moment_on_j = twist_on_j * normal + bending_on_j + damping_moment;
+          const LaneVec3 lateral_on_j = shear_on_j + damping_shear;
+          const LaneVec3 force_on_j  = lateral_on_j + (damping_normal - (intact ? normal_force : 0.0)) * normal;
           set_lane(lanes.force_on_j, k, force_on_j - contact_force_on_i);
-          const LaneVec3 normal_cross_shear = normal.cross(shear_on_j);
+          const LaneVec3 normal_cross_shear = normal.cross(lateral_on_j);
           set_lane(lanes.torque_on_i, k, torque_on_i - arm_i * normal_cross_shear - moment_on_j);
           set_lane(lanes.torque_on_j, k, torque_on_j + arm_j * normal_cross_shear + moment_on_j);
 
@@ -401,6 +421,7 @@ namespace floe::dem
     require_positive("bond/tensile_strength", tensile_strength, "Pa");
     require_positive("bond/shear_strength", shear_strength, "Pa");
     require_in_range("bond/formation_gap", formation_gap, "", 0.0, Bound::closed, 0.5, Bound::closed);
+    require_in_range("Ice/Bonds/damping ratio", damping_ratio, "", 0.0, Bound::closed, 1.0, Bound::closed);
   }
 
   ParallelBondModel::ParallelBondModel(const ParallelBondParameters &parameters)

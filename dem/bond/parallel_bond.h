@@ -36,6 +36,12 @@ namespace floe::dem
     /// compression never breaks in tension); true, |F_n| (the study's Eq. 8: compression counts
     /// as tension does).
     bool   absolute_normal_force = false;
+    /// zeta [-]: a dashpot beside each of the bond's four springs (normal, shear, bending,
+    /// twist), 2 zeta sqrt(k m*) for a spring k between reduced mass (or inertia) m*, as a
+    /// viscoelastic bond (LAMMPS's bpm/rotational damps the same four motions). 0: the elastic
+    /// bond of Potyondy & Cundall. It acts on the relative motion only, not on a drift or a
+    /// rigid rotation, and the failure criterion sees the springs' loads alone.
+    double damping_ratio = 0.0;
 
     /// Whether two spheres of radii summing to @p sum_radii [m], centres @p distance [m] apart,
     /// are close enough to bond (the gap below formation_gap of the sum).

@@ -32,21 +32,23 @@ namespace
   {
     ParticleStore     particles;
     BondStore         bonds;
-    ParallelBondModel model{strong_bonds()};
+    ParallelBondModel model;
 
-    /// Bond parameters of the cone case, strong enough never to break.
+    /// Bond parameters of the cone case, strong enough never to break, damped at @p damping_ratio.
     static ParallelBondParameters
-    strong_bonds()
+    strong_bonds(const double damping_ratio = 0.0)
     {
       ParallelBondParameters parameters;
       parameters.tensile_strength = parameters.shear_strength = 1.0e12;
+      parameters.damping_ratio    = damping_ratio;
       return parameters;
     }
 
     /// Spreads the particles about the origin so that neighbours gain the relative gap, then
-    /// bonds the neighbours.
-    explicit BondedLattice(ParticleStore p)
+    /// bonds the neighbours, their dashpots at @p damping_ratio.
+    explicit BondedLattice(ParticleStore p, const double damping_ratio = 0.0)
       : particles(std::move(p))
+      , model(strong_bonds(damping_ratio))
     {
       for (Vec3 &x : particles.position)
         x *= 1.0 + relative_gap;
@@ -262,4 +264,96 @@ TEST(BondFrequency, VerletIsStableBelowTwoOverOmegaAndBlowsUpAbove)
   EXPECT_LT(stable, 10.0);
   EXPECT_GE(unstable, 1e6);
   RecordProperty("largest_energy_ratio_at_0.95", std::to_string(stable));
+}
+
+TEST(BondFrequency, DampedBondsDecayAtTheirRatioAndLeaveADriftAlone)
+{
+  // Two equal spheres, one bond with dashpots of ratio zeta. The stretch (reduced mass m/2) and
+  // the twist (reduced inertia I/2) are single-coordinate oscillators of ratio zeta: successive
+  // peaks of each fall by exp(-2 pi zeta / sqrt(1 - zeta^2)). A common drift and spin about the
+  // bond's axis stretch and twist nothing, so they keep their energy.
+  constexpr double zeta = 0.1;
+  const double     ratio_per_period = std::exp(-2.0 * pi * zeta / std::sqrt(1.0 - zeta * zeta));
+  const Vec3       axis             = Vec3(1.0, 2.0, 3.0).normalized();
+  for (const bool twist : {false, true})
+    {
+      BondedLattice pair(chain(2, 1.0), zeta);
+      const double  dt = 0.05 * compute_time_step_limits(pair.particles, ice_table, &pair.bonds, {}, 1.0).bond;
+      // 1e-3 rad/s of twist (1e-5 of the spin that would break the bond), 1e-5 m/s of stretch.
+      if (twist)
+        pair.particles.angular_velocity[1] = 1.0e-3 * axis;
+      else
+        pair.particles.velocity[1] = 1.0e-5 * axis;
+      const auto coordinate = [&]() {
+        return twist ? pair.particles.angular_velocity[1].dot(axis) - pair.particles.angular_velocity[0].dot(axis)
+                     : (pair.particles.position[1] - pair.particles.position[0]).dot(axis);
+      };
+      // The peaks of the relative speed's (or the spin's) oscillation about its mean, each half
+      // period apart in magnitude: the series of |extrema|.
+      std::vector<double> extrema;
+      double              before = coordinate(), now = before;
+      const double        mean   = twist ? 0.0 : now;
+      pair.step(dt);
+      now = coordinate();
+      for (int n = 0; n < 4000 && extrema.size() < 6; ++n)
+        {
+          pair.step(dt);
+          const double next = coordinate();
+          if ((now - before) * (next - now) < 0.0)
+            extrema.push_back(std::abs(now - (twist ? 0.0 : mean)));
+          before = now;
+          now    = next;
+        }
+      ASSERT_GE(extrema.size(), 5u) << (twist ? "twist" : "stretch");
+      // Two extrema of the same sign are one period apart.
+      for (std::size_t k = 2; k < extrema.size(); ++k)
+        EXPECT_NEAR(extrema[k] / extrema[k - 2], ratio_per_period, 0.01 * ratio_per_period)
+          << (twist ? "twist" : "stretch") << " extremum " << k;
+    }
+
+  BondedLattice drifting(chain(2, 1.0), 0.5);
+  for (std::size_t i = 0; i < 2; ++i)
+    {
+      drifting.particles.velocity[i]         = Vec3(0.2, -0.1, 0.05);
+      drifting.particles.angular_velocity[i] = 3.0 * axis;
+    }
+  const double energy = drifting.energy();
+  const double dt = 0.5 * compute_time_step_limits(drifting.particles, ice_table, &drifting.bonds, {}, 1.0).bond;
+  for (int n = 0; n < 1000; ++n)
+    drifting.step(dt);
+  EXPECT_NEAR(drifting.energy(), energy, 1e-9 * energy);
+}
+
+TEST(BondFrequency, ADampedLatticeLosesEnergyAndIsStableToItsDampedEdge)
+{
+  // Random velocities excite every mode of an HCP block whose bonds are damped at zeta = 0.3.
+  // The bond limit of compute_time_step_limits() is the damped edge of velocity Verlet; at 0.95
+  // of it the energy only falls, and after 2000 steps (about 300 periods of the top mode) the
+  // lowest modes, damped least, hold a small part of it. Beyond the undamped edge's 2/omega_max
+  // scaled by the same factor the top mode grows.
+  const auto run = [](const double fraction, const int n_steps) {
+    BondedLattice block(hcp_block(5, 3), 0.3);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t i = 0; i < block.particles.size(); ++i)
+      {
+        block.particles.velocity[i]         = 1.0e-4 * Vec3(u(random), u(random), u(random));
+        block.particles.angular_velocity[i] = 1.0e-4 / radius * Vec3(u(random), u(random), u(random));
+      }
+    const TimeStepLimits limits = compute_time_step_limits(block.particles, ice_table, &block.bonds, {}, 1.0);
+    const double initial = block.energy();
+    double       largest = initial, last = initial;
+    for (int n = 0; n < n_steps && largest < 1e6 * initial; ++n)
+      {
+        block.step(fraction * limits.bond);
+        last    = block.energy();
+        largest = std::max(largest, last);
+      }
+    return std::pair{largest / initial, last / initial};
+  };
+  const auto [largest, last] = run(0.95, 2000);
+  EXPECT_LT(largest, 1.0 + 1e-9);
+  EXPECT_LT(last, 0.2);
+  EXPECT_GE(run(1.5, 300).first, 1e6);
+  RecordProperty("energy_left_at_0.95", std::to_string(last));
 }

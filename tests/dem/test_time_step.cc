@@ -85,7 +85,7 @@ TEST(TimeStep, DefaultSceneIceGetsItsStepFromTheSharpBondEstimate)
 
   const TimeStepLimits &limits   = system.time_step_limits();
   const double          estimate = estimate_bond_frequency(system.particles(), system.bonds());
-  EXPECT_EQ(limits.binding, "bond stiffness (0.5 * 2/omega_max)");
+  EXPECT_EQ(limits.binding, "bond stiffness (0.5 * the edge 2/omega_max)");
   EXPECT_LT(bond_frequency_safety * estimate,
             bond_frequency_bound(system.particles(), system.bonds()));
   EXPECT_DOUBLE_EQ(limits.bond, 2.0 / (bond_frequency_safety * estimate));
