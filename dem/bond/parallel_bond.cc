@@ -206,14 +206,15 @@ namespace floe::dem
     /// The bond law of physics.md section 3 and the pair's contact by @p law, lane by lane over
     /// the @p n bonds from @p begin: reads the gathered lanes and the bonds' shear force, moments and
     /// contact history, writes those back and the loads and failures into the lanes. With
-    /// @p with_rolling the contact adds its rolling resistance. `ivdep` rather than `omp simd`:
+    /// @p with_rolling the contact adds its rolling resistance, with @p with_damping the bond its
+    /// dashpots. `ivdep` rather than `omp simd`:
     /// OpenMP's lowering, which comes before inlining, would keep every local that a call takes
     /// by reference in memory lane by lane, and GCC 12 then does not vectorise the loop. The
     /// lanes of pairs apart and of broken bonds are computed and then discarded by selects (never
     /// multiplied by 0), so that a 0/0 there stays out of the results; this needs IEEE
     /// arithmetic (no -ffast-math). A law whose force calls a libm function (std::pow) would keep
     /// the loop scalar: Hooke's fifth root is Newton's iteration for that reason.
-    template <bool with_rolling, class Law>
+    template <bool with_rolling, bool with_damping, class Law>
     void
     bond_law(BondLanes<Law> &lanes, const Law &law, BondStore &bonds, const std::size_t begin,
              const std::size_t n, const ParallelBondParameters &parameters, const double dt)
@@ -289,27 +290,33 @@ namespace floe::dem
           set_interleaved(bending_moment, k, bending_on_j);
           twisting_moment[k] = twist_on_j;
 
-          // The bond's dashpots (ParallelBondParameters::damping_ratio): against the relative
-          // velocity and spin at its centre, each 2 zeta sqrt(k m*) of its spring k, with the pair's
-          // reduced mass m* (I* for the moments, I = 0.4 m R^2). They stay out of the failure loads.
-          const double reduced_mass = 1.0 / (lanes.inverse_mass_i[k] + lanes.inverse_mass_j[k]);
-          const double reduced_inertia =
-            0.4 / (lanes.inverse_mass_i[k] / (radius_i * radius_i) + lanes.inverse_mass_j[k] / (radius_j * radius_j));
-          const double   twice_zeta    = intact ? 2.0 * damping_ratio : 0.0;
-          const LaneVec3 velocity_of_j = motion_of_j * (1.0 / dt);
-          const LaneVec3 spin_of_j     = rotation_of_j * (1.0 / dt);
-          const double   normal_speed  = velocity_of_j.dot(normal);
-          const double   twist_speed   = spin_of_j.dot(normal);
-          const LaneVec3 damping_shear =
-            (twice_zeta * std::sqrt(shear_k * reduced_mass)) * (normal_speed * normal - velocity_of_j);
-          const LaneVec3 damping_moment =
-            (twice_zeta * std::sqrt(0.25 * axial * rb_squared * reduced_inertia)) * (twist_speed * normal - spin_of_j) -
-            (twice_zeta * std::sqrt(0.5 * shear_k * rb_squared * reduced_inertia) * twist_speed) * normal;
-          const double damping_normal = -twice_zeta * std::sqrt(axial * reduced_mass) * normal_speed;
-
-          const LaneVec3 moment_on_j = twist_on_j * normal + bending_on_j + damping_moment;
-          const LaneVec3 lateral_on_j = shear_on_j + damping_shear;
-          const LaneVec3 force_on_j  = lateral_on_j + (damping_normal - (intact ? normal_force : 0.0)) * normal;
+          LaneVec3 moment_on_j  = twist_on_j * normal + bending_on_j;
+          LaneVec3 lateral_on_j = shear_on_j;
+          LaneVec3 force_on_j   = shear_on_j - (intact ? normal_force : 0.0) * normal;
+          if constexpr (with_damping)
+            {
+              // The bond's dashpots (ParallelBondParameters::damping_ratio): against the relative
+              // velocity and spin at its centre, each 2 zeta sqrt(k m*) of its spring k, with the
+              // pair's reduced mass m* (I* for the moments, I = 0.4 m R^2). They stay out of the
+              // failure loads.
+              const double reduced_mass = 1.0 / (lanes.inverse_mass_i[k] + lanes.inverse_mass_j[k]);
+              const double reduced_inertia = 0.4 / (lanes.inverse_mass_i[k] / (radius_i * radius_i) +
+                                                    lanes.inverse_mass_j[k] / (radius_j * radius_j));
+              const double   twice_zeta    = intact ? 2.0 * damping_ratio : 0.0;
+              const LaneVec3 velocity_of_j = motion_of_j * (1.0 / dt);
+              const LaneVec3 spin_of_j     = rotation_of_j * (1.0 / dt);
+              const double   normal_speed  = velocity_of_j.dot(normal);
+              const double   twist_speed   = spin_of_j.dot(normal);
+              const LaneVec3 damping_shear =
+                (twice_zeta * std::sqrt(shear_k * reduced_mass)) * (normal_speed * normal - velocity_of_j);
+              const double damping_normal = -twice_zeta * std::sqrt(axial * reduced_mass) * normal_speed;
+              moment_on_j =
+                moment_on_j +
+                (twice_zeta * std::sqrt(0.25 * axial * rb_squared * reduced_inertia)) * (twist_speed * normal - spin_of_j) -
+                (twice_zeta * std::sqrt(0.5 * shear_k * rb_squared * reduced_inertia) * twist_speed) * normal;
+              lateral_on_j = lateral_on_j + damping_shear;
+              force_on_j   = force_on_j + damping_shear + damping_normal * normal;
+            }
           set_lane(lanes.force_on_j, k, force_on_j - contact_force_on_i);
           const LaneVec3 normal_cross_shear = normal.cross(lateral_on_j);
           set_lane(lanes.torque_on_i, k, torque_on_i - arm_i * normal_cross_shear - moment_on_j);
@@ -362,7 +369,15 @@ namespace floe::dem
                            const double time, std::vector<BrokenBond> &broken) const
   {
     const bool     with_rolling = contact.has_rolling_friction();
+    const bool     with_damping = parameters_.damping_ratio > 0.0;
     BondLanes<Law> lanes;
+    // The law compiled for each case, so that undamped bonds pay nothing for the dashpots.
+    const auto law_over_block = [&](auto rolling, const std::size_t n, const std::size_t block_begin) {
+      if (with_damping)
+        bond_law<decltype(rolling)::value, true>(lanes, contact.law, bonds, block_begin, n, parameters_, dt);
+      else
+        bond_law<decltype(rolling)::value, false>(lanes, contact.law, bonds, block_begin, n, parameters_, dt);
+    };
     if (contact.n_columns == 1)
       lanes.fill_coefficients(contact);
     for (std::size_t block_begin = begin; block_begin < end; block_begin += block_size)
@@ -370,9 +385,9 @@ namespace floe::dem
         const std::size_t n = std::min(block_size, end - block_begin);
         lanes.gather(bonds, block_begin, n, p, contact);
         if (with_rolling)
-          bond_law<true>(lanes, contact.law, bonds, block_begin, n, parameters_, dt);
+          law_over_block(std::true_type{}, n, block_begin);
         else
-          bond_law<false>(lanes, contact.law, bonds, block_begin, n, parameters_, dt);
+          law_over_block(std::false_type{}, n, block_begin);
         add_loads(lanes, bonds, block_begin, n, p);
         for (std::size_t k = 0; k < n; ++k)
           if (lanes.failure[k] != static_cast<std::int64_t>(BondState::intact))
