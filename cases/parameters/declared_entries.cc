@@ -15,15 +15,6 @@ namespace floe::cases
   namespace
   {
     std::string
-    trimmed(const std::string &text)
-    {
-      const auto first = text.find_first_not_of(" \t\r");
-      if (first == std::string::npos)
-        return "";
-      return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
-    }
-
-    std::string
     lower_case(std::string text)
     {
       std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -113,6 +104,15 @@ namespace floe::cases
   DeclaredEntries::nearest_section(const std::string &path) const
   {
     return nearest(sections_, path);
+  }
+
+  std::string
+  trimmed(const std::string &text)
+  {
+    const auto first = text.find_first_not_of(" \t\r");
+    if (first == std::string::npos)
+      return "";
+    return text.substr(first, text.find_last_not_of(" \t\r") - first + 1);
   }
 
   std::string

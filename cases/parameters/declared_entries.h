@@ -31,6 +31,9 @@ namespace floe::cases
     std::set<std::string> sections_;
   };
 
+  /// @p text without the spaces, tabs and carriage returns at its two ends.
+  std::string trimmed(const std::string &text);
+
   /// "section/subsection/key" with the spaces around each part and around the slashes removed,
   /// as a .prm file's "set key = value" is read: "Ice / drift speed " is "Ice/drift speed".
   std::string normalized_path(const std::string &path);

@@ -92,7 +92,7 @@ namespace floe::cases
         prm.enter_subsection(section);
       try
         {
-          prm.set(key, normalized_path(o.substr(equal + 1)));
+          prm.set(key, trimmed(o.substr(equal + 1)));
         }
       catch (const std::exception &e)
         {

@@ -101,6 +101,12 @@ TEST(SceneReader, AnOverrideTakesAFilesSpacingAndNamesAWrongSection)
   dealii::ParameterHandler prm;
   const cases::Scene       spaced = cases::Scene::read("", {" Ice / drift speed = 0.05 "}, prm);
   EXPECT_DOUBLE_EQ(spaced.ice.drift_speed, 0.05);
+  // The value is trimmed only at its ends: a path keeps its own spaces and slashes.
+  dealii::ParameterHandler prm_with_file;
+  cases::Scene::read("", {"Structure/stl file = meshes / a cone.stl "}, prm_with_file);
+  prm_with_file.enter_subsection("Structure");
+  EXPECT_EQ(prm_with_file.get("stl file"), "meshes / a cone.stl");
+  prm_with_file.leave_subsection();
   const std::string section = refusal("", {"Icee/drift speed=0.05"});
   EXPECT_NE(section.find("override 'Icee/drift speed=0.05': there is no section 'Icee'; the nearest is 'Ice'"),
             std::string::npos)
