@@ -1,5 +1,6 @@
 #include "cases/sweep_members.h"
 
+#include "cases/parameters/declared_entries.h"
 #include "dem/input_error.h"
 
 #include <algorithm>
@@ -10,16 +11,6 @@ namespace floe::cases
   namespace
   {
     const std::string form = "give --vary \"section/key=v1,v2,...\"";
-
-    /// @p text without the blanks at its ends.
-    std::string
-    trimmed(const std::string &text)
-    {
-      const auto first = text.find_first_not_of(" \t");
-      if (first == std::string::npos)
-        return "";
-      return text.substr(first, text.find_last_not_of(" \t") - first + 1);
-    }
 
     /// @p setting as a part of a folder's name.
     std::string
