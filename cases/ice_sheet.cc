@@ -23,14 +23,55 @@ namespace floe::cases
     /// left the scene (it rode far over the cone or sank far below its foundation).
     constexpr double domain_margin = 0.5;
 
-    /// The x of the sheet's back row of centres [m]: the front stands initial_gap off the
-    /// cone's waterline (the particles' surfaces, hence one radius more for the centres).
+    /// The x of the sheet's back row of centres before it is moved to its clearance [m]: the
+    /// front's centres stand initial_gap and one radius off the cone's waterline. The spheres
+    /// nearest the cone then are a few millimetres further from its inclined face.
     double
-    sheet_back(const IceParameters &ice, const structure::ConeGeometry &cone)
+    nominal_back(const IceParameters &ice, const structure::ConeGeometry &cone)
     {
       const double front =
         cone.centre.x() - 0.5 * cone.waterline_diameter - ice.initial_gap - 0.5 * ice.particle_diameter;
       return front - ice.sheet_length();
+    }
+
+    /// The clearance [m] between a sphere (centre @p x, radius @p r) and the cone's surface: the
+    /// distance from the centre to the face through the centre's height, less the radius. The
+    /// face is inclined at the cone's angle down to the neck and vertical (the shaft) below.
+    double
+    surface_clearance(const structure::ConeGeometry &cone, const Vec3 &x, const double r)
+    {
+      const double horizontal = std::hypot(x.x() - cone.centre.x(), x.y() - cone.centre.y()) - cone.radius_at(x.z());
+      const double slope      = x.z() < -cone.neck_depth ? 1.0 : std::sin(cone.cone_angle_degrees * M_PI / 180.0);
+      return horizontal * slope - r;
+    }
+
+    double
+    nearest_clearance(const dem::ParticleStore &particles, const structure::ConeGeometry &cone)
+    {
+      double nearest = HUGE_VAL;
+      for (std::size_t i = 0; i < particles.size(); ++i)
+        nearest = std::min(nearest, surface_clearance(cone, particles.position[i], particles.radius[i]));
+      return nearest;
+    }
+
+    /// Moves @p particles along x until their nearest sphere stands @p gap off the cone's surface;
+    /// returns the move [m]. The spheres nearest the cone lie on its axis, where the clearance
+    /// falls by the sine of the cone's angle per metre moved; a few passes settle the rest.
+    double
+    move_to_clearance(dem::ParticleStore &particles, const structure::ConeGeometry &cone, const double gap)
+    {
+      const double slope = std::sin(cone.cone_angle_degrees * M_PI / 180.0);
+      double       moved = 0.0;
+      for (int pass = 0; pass < 8; ++pass)
+        {
+          const double step = (nearest_clearance(particles, cone) - gap) / slope;
+          if (std::abs(step) < 1.0e-12)
+            break;
+          for (Vec3 &x : particles.position)
+            x.x() += step;
+          moved += step;
+        }
+      return moved;
     }
 
     /// The half width of the band across the drift between the driven side strips [m]; infinite
@@ -84,17 +125,19 @@ namespace floe::cases
     sheet.particle_diameter = ice.particle_diameter;
     sheet.n_layers          = ice.n_layers;
     sheet.density           = ice.material.density;
-    sheet.origin            = Vec3(sheet_back(ice, cone), -0.5 * ice.width, 0.0);
+    sheet.origin            = Vec3(nominal_back(ice, cone), -0.5 * ice.width, 0.0);
     sheet.check();
 
     dem::ParticleStore particles;
     dem::add_hcp_sheet(particles, sheet);
     const double shift = water.enabled ? dem::floating_shift(particles, water.model) : 0.0;
+    for (Vec3 &x : particles.position)
+      x.z() += shift;
+    const double back = sheet.origin.x() + move_to_clearance(particles, cone, ice.initial_gap);
     for (std::size_t i = 0; i < particles.size(); ++i)
       {
-        particles.position[i].z() += shift;
-        particles.velocity[i] = Vec3(ice.drift_speed, 0.0, 0.0);
-        if (particles.position[i].x() < sheet.origin.x() + ice.pusher_depth ||
+        particles.velocity[i] = Vec3(ice.drift().speed_at(0.0), 0.0, 0.0);
+        if (particles.position[i].x() < back + ice.pusher_depth ||
             std::abs(particles.position[i].y()) > held_half_width(ice))
           particles.motion[i] = ice.pusher_motion;
       }
@@ -136,9 +179,11 @@ namespace floe::cases
         inflow.next_to_back_ids.push_back(sheet.id[next]);
       }
     inflow.batch_bonds = lattice_bonds(inflow.batch, sheet, back_slots, ice.bonds);
-    inflow.drift_speed     = ice.drift_speed;
+    inflow.drift           = ice.drift();
     inflow.period          = d;
-    inflow.release_x       = sheet_back(ice, cone) + ice.pusher_depth;
+    inflow.release_x       = std::min_element(sheet.position.begin(), sheet.position.end(),
+                                              [](const Vec3 &a, const Vec3 &b) { return a.x() < b.x(); })->x() +
+                       ice.pusher_depth;
     inflow.held_half_width = held_half_width(ice);
     return inflow;
   }
@@ -172,7 +217,7 @@ namespace floe::cases
     parameters.time_step          = run.time_step;
     parameters.time_step_fraction = run.time_step_fraction;
     parameters.max_impact_speed = std::max(min_impact_speed, impact_speed_per_drift_speed * ice.drift_speed);
-    const double back = sheet_back(ice, cone);
+    const double back = nominal_back(ice, cone);
     const double downstream = ice.window_length > 0.0 ? ice.rubble_clearance : ice.length + domain_margin;
     parameters.domain = dem::DomainBox{
       Vec3(back - domain_margin, -0.5 * ice.width - domain_margin, -cone.shaft_depth - domain_margin),

@@ -18,10 +18,11 @@
 namespace floe::cases
 {
   /// The sheet of @p ice: floating at the equilibrium draft of its packing (in @p water: its
-  /// spheres' buoyancy equals its weight; its bottom at z = 0 in a dry scene), its front initial_gap off the cone's waterline, spanning y in [-width/2, width/2]
-  /// and x over its length (IceParameters::sheet_length()) behind the front; every particle
-  /// drifts at the drift speed along +x, and the back strip of pusher depth (and with driven
-  /// sides the side strips) is driven to keep doing so (IceParameters::pusher_motion).
+  /// spheres' buoyancy equals its weight; its bottom at z = 0 in a dry scene), its nearest sphere
+  /// initial_gap off the cone's surface, spanning y in [-width/2, width/2] and x over its length
+  /// (IceParameters::sheet_length()) behind the front; every particle moves at the drift
+  /// schedule's speed at t = 0 along +x (at rest where there is a ramp), and the back strip of
+  /// pusher depth (and with driven sides the side strips) is driven (IceParameters::pusher_motion).
   dem::ParticleStore make_ice_sheet(const IceParameters &ice, const WaterParameters &water,
                                     const structure::ConeGeometry &cone);
 

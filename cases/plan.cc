@@ -68,7 +68,7 @@ namespace floe::cases
           const dem::InflowParameters &inflow = simulation.inflow->parameters();
           std::printf("; back: an inflow boundary feeding a row of %zu particles every %.4g s (the window stays "
                       "%.4g m long; particles past x = %.4g m, the rubble clearance downstream of the cone's back, are cleared)",
-                      inflow.batch.size(), inflow.period / inflow.drift_speed, ice.window_length,
+                      inflow.batch.size(), inflow.period / inflow.drift.speed, ice.window_length,
                       ice_system_parameters(scene.run, ice, scene.structure.model.cone).domain->upper.x());
         }
       else
@@ -85,12 +85,13 @@ namespace floe::cases
         std::printf("analysis window: from t = %.4g s", start);
       else
         {
-          const double settling = settling_time(scene.analysis, scene.structure.model.cone, scene.ice.drift_speed);
-          const double contact  = scene.ice.drift_speed > 0.0 ? scene.ice.initial_gap / scene.ice.drift_speed : 0.0;
+          const dem::DriftSchedule drift = scene.ice.drift();
+          const double contact  = drift.speed > 0.0 ? drift.time_to_drift(scene.ice.initial_gap) : 0.0;
+          const double settling = settling_time(scene.analysis, scene.structure.model.cone, drift, contact);
           start                 = contact + settling;
-          std::printf("analysis window: from the first contact (t = %.3g s or a little later: the initial gap over "
-                      "the drift speed) plus %.3g s of settling",
-                      contact, settling);
+          std::printf("analysis window: from the first contact (t = %.3g s, when the ice has drifted the initial "
+                      "gap, at %.3g m/s) plus %.3g s of settling",
+                      contact, drift.speed_at(contact), settling);
         }
       std::printf(" to the end, %.4g s\n", scene.run.end_time);
       if (start >= scene.run.end_time)

@@ -106,7 +106,7 @@ namespace floe::cases
     const structure::ConeGeometry &cone  = scene_.structure.model.cone;
     monitors_.push_back(std::make_unique<RunSummary>(simulation_, clock_, options_.scene_file));
     monitors_.push_back(std::make_unique<ForceSeries>(simulation_, cone, folder, run.force_interval));
-    monitors_.push_back(std::make_unique<LoadAnalysis>(simulation_, scene_.analysis, cone, scene_.ice.drift_speed,
+    monitors_.push_back(std::make_unique<LoadAnalysis>(simulation_, scene_.analysis, cone, scene_.ice.drift(),
                                                        scene_.structure.interaction.friction, folder));
     monitors_.push_back(std::make_unique<CrackSeries>(simulation_, folder, run.force_interval, run.frame_interval));
     if (simulation_.structure)

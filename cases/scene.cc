@@ -19,7 +19,13 @@ namespace floe::cases
                                                   ice_system_parameters(scene.run, scene.ice, cone));
       system->add_bonds(scene.ice.bonds);
       if (scene.water.enabled)
-        system->set_water(scene.water.model);
+        {
+          // A current that follows the ice starts with it: at rest where the drift has a ramp.
+          dem::WaterParameters water = scene.water.model;
+          if (scene.water.current_follows_drift)
+            water.current_velocity = dem::Vec3(scene.ice.drift().speed_at(0.0), 0.0, 0.0);
+          system->set_water(water);
+        }
       return system;
     }
   } // namespace
@@ -52,6 +58,10 @@ namespace floe::cases
     simulation.system->initialize();
     if (ice.window_length > 0.0)
       simulation.inflow.emplace(ice_inflow(ice, water, structure.model.cone));
+    if (ice.drift_ramp_time > 0.0)
+      simulation.ramp.emplace(ice.drift(), water.enabled && water.current_follows_drift
+                                             ? std::optional<dem::WaterParameters>(water.model)
+                                             : std::nullopt);
     simulation.loop = std::make_unique<coupling::CoSimulation>(*simulation.system, 0, simulation.structure.get(),
                                                                coupling, timer);
     return simulation;

@@ -1,8 +1,9 @@
 #pragma once
 // What a scene builds and a run advances: the DEM system with the structure's surface as its
-// wall 0, the structure (none for an STL surface), the loop that couples them, and the inflow
-// boundary that feeds the ice where the scene has one.
+// wall 0, the structure (none for an STL surface), the loop that couples them, the inflow
+// boundary that feeds the ice and the start-up ramp of its drift where the scene has them.
 #include "coupling/co_simulation.h"
+#include "dem/drift.h"
 #include "dem/inflow.h"
 #include "dem/system.h"
 #include "structure/structure_model.h"
@@ -18,10 +19,13 @@ namespace floe::cases
     std::unique_ptr<structure::Structure>   structure;
     std::unique_ptr<coupling::CoSimulation> loop;
     std::optional<dem::Inflow>              inflow;
+    std::optional<dem::DriftRamp>           ramp;
 
-    /// One step of the loop, then the inflow's feed.
+    /// The ramp's speeds for the step, one step of the loop, then the inflow's feed.
     void step()
     {
+      if (ramp)
+        ramp->drive(*system);
       loop->step();
       if (inflow)
         inflow->feed(*system);

@@ -21,7 +21,8 @@ namespace floe::dem
   {
     if (batch.empty())
       throw InputError("inflow: the batch (one period of the sheet) has no particles");
-    require_positive("inflow drift speed", drift_speed, "m/s");
+    drift.check("inflow");
+    require_positive("inflow drift speed", drift.speed, "m/s");
     require_positive("inflow period", period, "m");
     require_in_range("inflow held half width", held_half_width, "m", 0.0, Bound::open, HUGE_VAL, Bound::closed);
     if (back_ids.size() != batch.size() || next_to_back_ids.size() != batch.size())
@@ -53,7 +54,7 @@ namespace floe::dem
   Inflow::feed(System &system) const
   {
     const InflowParameters &p     = parameters_;
-    const double            drift = p.drift_speed * system.time();
+    const double            drift = p.drift.drift_at(system.time());
     const std::size_t       due   = std::floor(drift / (p.period * (1.0 - due_tolerance)));
     std::size_t             k     = n_fed(system);
     if (due <= k)
@@ -63,6 +64,8 @@ namespace floe::dem
         ParticleStore batch = p.batch;
         for (Vec3 &x : batch.position)
           x.x() += drift - k * p.period;
+        for (Vec3 &v : batch.velocity)
+          v = Vec3(p.drift.speed_at(system.time()), 0.0, 0.0);
         continue_rows(system, k, batch);
         std::vector<BondedPair> pairs;
         pairs.reserve(p.batch_bonds.size());

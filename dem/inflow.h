@@ -18,6 +18,7 @@
 // side strips) stay driven. The number fed follows from the system's count of added particles, and the rows'
 // particles from their permanent ids, so a restarted run goes on feeding where the checkpoint
 // left it, with no state of its own.
+#include "dem/drift.h"
 #include "dem/particles.h"
 #include "dem/system.h"
 
@@ -35,7 +36,7 @@ namespace floe::dem
     /// The bonds of a copy, as pairs of indices: j < n the copy's particle j, n + j the
     /// particle j of the period ahead (the previous copy; for the first, back_ids[j]).
     std::vector<BondedPair> batch_bonds;
-    double drift_speed      = 0.0;    ///< v [m/s], along +x
+    DriftSchedule drift;              ///< the sheet's drift along +x against time
     double period           = 0.0;    ///< p, the lattice's period along x [m]
     double release_x        = 0.0;    ///< driven particles past this x [m] become free
     double held_half_width  = HUGE_VAL; ///< ... unless |y| exceeds this [m] (driven side strips)

@@ -63,23 +63,25 @@ namespace floe::cases
   } // namespace
 
   double
-  settling_time(const AnalysisParameters &parameters, const structure::ConeGeometry &cone, const double drift_speed)
+  settling_time(const AnalysisParameters &parameters, const structure::ConeGeometry &cone,
+                const dem::DriftSchedule &drift, const double contact)
   {
     if (parameters.settling_time >= 0.0)
       return parameters.settling_time;
+    if (drift.speed <= 0.0)
+      return 0.0;
     const double face = cone.neck_depth / std::sin(cone.cone_angle_degrees * M_PI / 180.0);
-    return drift_speed > 0.0 ? face / drift_speed : 0.0;
+    return drift.time_to_drift(drift.drift_at(contact) + face) - contact;
   }
 
   LoadAnalysis::LoadAnalysis(const Simulation &simulation, const AnalysisParameters &parameters,
-                             const structure::ConeGeometry &cone, const double drift_speed, const double friction,
+                             const structure::ConeGeometry &cone, const dem::DriftSchedule &drift, const double friction,
                              std::filesystem::path folder)
     : simulation_(simulation)
     , parameters_(parameters)
     , cone_(cone)
-    , drift_speed_(drift_speed)
+    , drift_(drift)
     , friction_(friction)
-    , settling_time_(settling_time(parameters, cone, drift_speed))
     , folder_(std::move(folder))
     , rest_vertices_(simulation.wall().vertices())
     , profiles_(rest_vertices_, simulation.wall().triangles(),
@@ -97,7 +99,7 @@ namespace floe::cases
       {
         first_contact_ = t;
         if (start_ < 0.0)
-          start_ = t + settling_time_;
+          start_ = t + settling_time(parameters_, cone_, drift_, t);
       }
     if (start_ < 0.0 || t < start_ - 1e-12)
       return;
@@ -130,9 +132,12 @@ namespace floe::cases
   ordered_json
   LoadAnalysis::window() const
   {
-    return {{"drift_speed_m_per_s", drift_speed_},
-            {"first_contact_s", first_contact_ >= 0.0 ? ordered_json(first_contact_) : ordered_json()},
-            {"settling_s", settling_time_},
+    const bool   contact  = first_contact_ >= 0.0;
+    const double settling = settling_time(parameters_, cone_, drift_, contact ? first_contact_ : drift_.ramp_time);
+    return {{"drift_speed_m_per_s", drift_.speed},
+            {"drift_ramp_s", drift_.ramp_time},
+            {"first_contact_s", contact ? ordered_json(first_contact_) : ordered_json()},
+            {"settling_s", settling},
             {"start_s", start_ >= 0.0 ? ordered_json(start_) : ordered_json()},
             {"end_s", simulation_.system->time()},
             {"bin_interval_s", parameters_.bin_interval},

@@ -35,19 +35,20 @@
 
 namespace floe::cases
 {
-  /// The settling time [s] of @p parameters: theirs, or (auto) the cone's submerged face
-  /// length neck_depth / sin(angle) over the drift speed [m/s] (see above).
+  /// The settling time [s] of @p parameters after a first contact at @p contact [s]: theirs,
+  /// or (auto) the time the ice takes by @p drift to drift the cone's submerged face length
+  /// neck_depth / sin(angle) (see above): that length over the drift speed once the ramp is over.
   double settling_time(const AnalysisParameters &parameters, const structure::ConeGeometry &cone,
-                       double drift_speed);
+                       const dem::DriftSchedule &drift, double contact);
 
   class LoadAnalysis : public Monitor
   {
   public:
     /// The analysis of the load on the structure of @p simulation round the axis of @p cone, for
-    /// ice drifting at @p drift_speed [m/s] with friction @p friction [-] on the structure,
-    /// written into @p folder.
+    /// ice drifting by @p drift with friction @p friction [-] on the structure, written into
+    /// @p folder.
     LoadAnalysis(const Simulation &simulation, const AnalysisParameters &parameters,
-                 const structure::ConeGeometry &cone, double drift_speed, double friction,
+                 const structure::ConeGeometry &cone, const dem::DriftSchedule &drift, double friction,
                  std::filesystem::path folder);
 
     void sample() override;
@@ -70,9 +71,8 @@ namespace floe::cases
     const Simulation     &simulation_;
     AnalysisParameters    parameters_;
     structure::ConeGeometry cone_;
-    double                drift_speed_; ///< [m/s]
+    dem::DriftSchedule    drift_;
     double                friction_;
-    double                settling_time_; ///< [s]
     std::filesystem::path folder_;
     std::vector<dem::Vec3> rest_vertices_; ///< of the surface at t = 0 [m], for the map
     analysis::LoadProfiles profiles_;

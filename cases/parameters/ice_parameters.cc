@@ -23,9 +23,13 @@ namespace floe::cases
     declare_material(prm, d.material);
     declare_interaction(prm, d.interaction);
     declare_contact_law(prm, d.contact_law);
-    prm.declare_entry("drift speed", default_text(d.drift_speed), Double(0), "[m/s], along +x");
+    prm.declare_entry("drift speed", default_text(d.drift_speed), Double(0), "[m/s], along +x, after the ramp");
+    prm.declare_entry("drift ramp time", default_text(d.drift_ramp_time), Double(0, 1000),
+                      "the ice starts at rest and its speed rises to the drift speed over this time, as "
+                      "(1 - cos(pi t / T)) / 2; 0: it drifts at full speed from t = 0 and meets the structure with "
+                      "an impact, whose stress wave (about rho c v) can crack the sheet far from the structure [s]");
     prm.declare_entry("initial gap", default_text(d.initial_gap), Double(0),
-                      "sheet front to the structure's waterline [m]");
+                      "the clearance at t = 0 between the sheet's nearest sphere and the cone's surface [m]");
     prm.declare_entry("pusher depth", default_text(d.pusher_depth), Double(0),
                       "back strip driven at the drift speed [m]");
     prm.declare_entry("pusher", "clamped", dealii::Patterns::Selection("clamped|floating"),
@@ -60,6 +64,7 @@ namespace floe::cases
     parse_interaction(prm, interaction);
     contact_law  = parse_contact_law(prm);
     drift_speed  = prm.get_double("drift speed");
+    drift_ramp_time = prm.get_double("drift ramp time");
     initial_gap  = prm.get_double("initial gap");
     pusher_depth = prm.get_double("pusher depth");
     pusher_motion = prm.get("pusher") == "floating" ? dem::Motion::pushed : dem::Motion::prescribed;

@@ -5,6 +5,7 @@
 // length in the domain), at its sides free, by the basin's walls or by strips driven with it.
 #include "dem/bond/parallel_bond.h"
 #include "dem/contact/contact_law.h"
+#include "dem/drift.h"
 #include "dem/material.h"
 #include "dem/particles.h"
 
@@ -29,8 +30,10 @@ namespace floe::cases
     dem::Material               material;    ///< dem::Material's defaults: the study's model ice
     dem::InteractionProperties  interaction; ///< ice on ice: e, mu, mu_r
     dem::ContactLaw             contact_law; ///< of every contact, ice on ice and on the structure
-    double       drift_speed  = 0.1;   ///< [m/s], along +x
-    double       initial_gap  = 0.005; ///< sheet front to the structure at the waterline [m]
+    double       drift_speed  = 0.1;   ///< [m/s], along +x, after the ramp
+    /// The ice starts at rest and comes up to the drift speed over this time (dem::DriftSchedule) [s].
+    double       drift_ramp_time = 0.2;
+    double       initial_gap  = 0.0;   ///< the nearest sphere's surface to the cone's surface at t = 0 [m]
     double       pusher_depth = 0.025; ///< the back strip driven at the drift speed [m]
     /// How the pusher strip and driven side strips are driven: clamped (prescribed in every
     /// component, the study's) or floating (only the drift, along x; heave, sway and spin free).
@@ -46,6 +49,8 @@ namespace floe::cases
 
     /// The sheet's length at t = 0: the window where there is one, else `length` [m].
     double sheet_length() const { return window_length > 0.0 ? window_length : length; }
+    /// The drift speed against time: the ramp, then the drift speed.
+    dem::DriftSchedule drift() const { return {drift_speed, drift_ramp_time}; }
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm);

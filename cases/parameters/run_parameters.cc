@@ -15,7 +15,7 @@ namespace floe::cases
     prm.enter_subsection("Run");
     prm.declare_entry("end time", default_text(d.end_time), Double(0), "simulated time [s]");
     prm.declare_entry("end drift", default_text(d.end_drift), Double(0),
-                      "[m]; > 0: the run ends when the ice has drifted this far (end time = end drift / Ice/drift speed)");
+                      "[m]; > 0: the run ends when the ice has drifted this far (the end time follows from Ice/drift speed and its ramp)");
     prm.declare_entry("time step", default_text(d.time_step), Double(0),
                       "[s]; 0: the time step fraction of the stable bound (floe check prints the bound and its limits)");
     prm.declare_entry("time step fraction", default_text(d.time_step_fraction), Double(0, 1),

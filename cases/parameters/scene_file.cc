@@ -239,7 +239,7 @@ namespace floe::cases
     if (scene.run.end_drift > 0.0)
       {
         dem::require_positive("Ice/drift speed (with Run/end drift)", scene.ice.drift_speed, "m/s");
-        scene.run.end_time = scene.run.end_drift / scene.ice.drift_speed;
+        scene.run.end_time = scene.ice.drift().time_to_drift(scene.run.end_drift);
         // scene.prm then says how long the run is, and a restart's --set of it cannot mislead.
         prm.enter_subsection("Run");
         prm.set("end time", default_text(scene.run.end_time));

@@ -30,6 +30,7 @@ namespace
     ice.particle_diameter = 0.05;
     ice.n_layers          = 2;
     ice.drift_speed       = 1.0;
+    ice.drift_ramp_time   = 0.0; // these tests drive the system themselves, at full speed from t = 0
     ice.pusher_depth      = 0.11; // 0.01 m off every lattice column: no particle on the release line
     ice.window_length     = window_length;
     ice.bonds.youngs_modulus   = ice.material.youngs_modulus;

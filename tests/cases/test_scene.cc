@@ -140,30 +140,39 @@ TEST(SceneParameters, APrescribedMotionIsForTheRigidModeOnly)
   EXPECT_THROW(cases::Scene::read("", elastic_moving, prm), dem::InputError);
 }
 
-TEST(IceSheet, FrontStandsTheGapOffTheWaterlineAndFloatsAtItsDraft)
+TEST(IceSheet, NearestSphereStandsTheGapOffTheConeAtRestAndFloatsAtItsDraft)
 {
   const cases::Scene scene = read({"Ice/width=0.3", "Ice/length=0.2", "Ice/initial gap=0.004"});
   const structure::ConeGeometry &cone = scene.structure.model.cone;
   const dem::ParticleStore p = cases::make_ice_sheet(scene.ice, scene.water, cone);
+  // The clearance of a sphere above the neck: the distance of its centre from the cone's face,
+  // the line r = r_w + z / tan(alpha) in the (r, z) plane, less its radius.
+  const double alpha = cone.cone_angle_degrees * M_PI / 180.0;
   double front = -HUGE_VAL, bottom = HUGE_VAL, y_min = HUGE_VAL, y_max = -HUGE_VAL;
-  double prescribed_back = -HUGE_VAL, free_front = HUGE_VAL;
+  double prescribed_back = -HUGE_VAL, free_front = HUGE_VAL, nearest = HUGE_VAL, nearest_y = HUGE_VAL;
   for (std::size_t i = 0; i < p.size(); ++i)
     {
-      front  = std::max(front, p.position[i].x() + p.radius[i]);
-      bottom = std::min(bottom, p.position[i].z() - p.radius[i]);
-      y_min = std::min(y_min, p.position[i].y()), y_max = std::max(y_max, p.position[i].y());
-      EXPECT_EQ(p.velocity[i], dem::Vec3(scene.ice.drift_speed, 0, 0));
+      const dem::Vec3 &x = p.position[i];
+      const double clearance =
+        (std::hypot(x.x(), x.y()) - 0.5 * cone.waterline_diameter - x.z() / std::tan(alpha)) * std::sin(alpha) -
+        p.radius[i];
+      if (clearance < nearest)
+        nearest = clearance, nearest_y = x.y();
+      front  = std::max(front, x.x() + p.radius[i]);
+      bottom = std::min(bottom, x.z() - p.radius[i]);
+      y_min = std::min(y_min, x.y()), y_max = std::max(y_max, x.y());
+      EXPECT_EQ(p.velocity[i], dem::Vec3::Zero()); // the drift's ramp starts from rest
       if (p.motion[i] == dem::Motion::prescribed)
-        prescribed_back = std::max(prescribed_back, p.position[i].x());
+        prescribed_back = std::max(prescribed_back, x.x());
       else
-        free_front = std::min(free_front, p.position[i].x());
+        free_front = std::min(free_front, x.x());
     }
-  // The gap is measured from the particles' surfaces to the cone at the waterline. The sheet is
-  // laid from its back over its length, so its front row stands at most one lattice pitch (at
-  // most d) behind the nominal front: the gap is initial_gap plus what the length leaves over.
-  const double nominal_front = -0.5 * cone.waterline_diameter - scene.ice.initial_gap;
-  EXPECT_LE(front, nominal_front + 1e-12);
-  EXPECT_GT(front, nominal_front - scene.ice.particle_diameter);
+  // The gap is the clearance of the nearest sphere, one on the cone's axis.
+  EXPECT_NEAR(nearest, scene.ice.initial_gap, 1e-9);
+  EXPECT_LT(std::abs(nearest_y), scene.ice.particle_diameter);
+  // At the waterline the front stands further off: the spheres' tops are above it, where the cone
+  // is wider, and its face leans away from their bottoms.
+  EXPECT_LT(front, -0.5 * cone.waterline_diameter - scene.ice.initial_gap);
   // Archimedes for the packing: the spheres' summed buoyancy is the sheet's weight (to the
   // bisection's nanometre of draft: a relative 1e-9 / 18.8 mm, and 1e-6 bounds it), so the sheet
   // starts with no heave. A solid slab's draft rho_i / rho_w h would be 6 % too deep: two layers
@@ -196,8 +205,10 @@ TEST(IceSheet, AWaterCurrentOfTheDriftLeavesTheIntactSheetWithoutDrag)
 {
   // At t = 0 the sheet is unstressed and off the cone, so its particles' force along the drift is
   // the water's drag alone. With the current of the default (the drift) it is zero; in still
-  // water it is the form drag of every submerged cap, -1/2 rho_w C_d A_sub v^2 each.
-  const std::vector<std::string> sheet{"Ice/width=0.1", "Ice/length=0.1", "Ice/drift speed=0.2"};
+  // water it is the form drag of every submerged cap, -1/2 rho_w C_d A_sub v^2 each. The sheet
+  // drifts at full speed from t = 0 (no ramp).
+  const std::vector<std::string> sheet{"Ice/width=0.1", "Ice/length=0.1", "Ice/drift speed=0.2",
+                                       "Ice/drift ramp time=0"};
   const cases::Scene moving = read(sheet);
   EXPECT_EQ(moving.water.model.current_velocity, dem::Vec3(0.2, 0.0, 0.0));
   std::vector<std::string> still_water = sheet;
@@ -297,12 +308,13 @@ TEST(SceneParameters, TheTimeStepIsTheFractionOfTheStableBoundAskedFor)
 TEST(SceneParameters, AnEndDriftEndsEverySpeedAfterTheSameLengthOfIce)
 {
   // Runs at several drift speeds cover the same ice: the end time is the drift over the speed,
-  // and without an end drift the end time stands.
+  // and half the ramp later (the ramp's mean speed is half the drift speed); without an end
+  // drift the end time stands.
   for (const double speed : {0.04, 0.2})
     {
       const cases::Scene scene = read({"Ice/drift speed=" + std::to_string(speed), "Run/end drift=1.6",
-                                       "Run/end time=3"});
-      EXPECT_DOUBLE_EQ(scene.run.end_time, 1.6 / speed);
+                                       "Run/end time=3", "Ice/drift ramp time=0.3"});
+      EXPECT_DOUBLE_EQ(scene.run.end_time, 1.6 / speed + 0.15);
     }
   EXPECT_EQ(read({"Run/end time=3"}).run.end_time, 3.0);
   EXPECT_NE(refusal<dem::InputError>("Run/end drift=-1").find("Run/end drift=-1"), std::string::npos);
