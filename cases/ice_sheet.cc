@@ -74,6 +74,25 @@ namespace floe::cases
       return moved;
     }
 
+    /// The smallest x of @p particles' centres: the sheet's back [m].
+    double
+    back_of(const dem::ParticleStore &particles)
+    {
+      double back = HUGE_VAL;
+      for (const Vec3 &x : particles.position)
+        back = std::min(back, x.x());
+      return back;
+    }
+
+    /// The lattice's period along the drift [m]: its rows' spacing d along them, or two rows of
+    /// d sqrt(3) / 2 across them.
+    double
+    lattice_period(const IceParameters &ice)
+    {
+      return ice.lattice_rows == LatticeRows::across_drift ? std::sqrt(3.0) * ice.particle_diameter
+                                                           : ice.particle_diameter;
+    }
+
     /// The half width of the band across the drift between the driven side strips [m]; infinite
     /// without them.
     double
@@ -117,23 +136,31 @@ namespace floe::cases
   dem::ParticleStore
   make_ice_sheet(const IceParameters &ice, const WaterParameters &water, const structure::ConeGeometry &cone)
   {
+    // The lattice's rows run along its x. Along the drift, its x is the drift's: its "width"
+    // (x) is the ice's length along the drift, its "length" (y) the ice's width across it.
+    // Across the drift, the lattice is laid the other way and its x and y exchanged.
+    const bool              across = ice.lattice_rows == LatticeRows::across_drift;
+    const Vec3              back_corner(nominal_back(ice, cone), -0.5 * ice.width, 0.0);
     dem::HcpSheetParameters sheet;
-    // The lattice's x is the drift direction: its "width" (x) is the ice's length along the
-    // drift, its "length" (y) the ice's width across it.
-    sheet.width             = ice.sheet_length();
-    sheet.length            = ice.width;
+    sheet.width             = across ? ice.width : ice.sheet_length();
+    sheet.length            = across ? ice.sheet_length() : ice.width;
     sheet.particle_diameter = ice.particle_diameter;
     sheet.n_layers          = ice.n_layers;
     sheet.density           = ice.material.density;
-    sheet.origin            = Vec3(nominal_back(ice, cone), -0.5 * ice.width, 0.0);
+    sheet.origin            = across ? Vec3(back_corner.y(), back_corner.x(), 0.0) : back_corner;
     sheet.check();
 
     dem::ParticleStore particles;
     dem::add_hcp_sheet(particles, sheet);
     const double shift = water.enabled ? dem::floating_shift(particles, water.model) : 0.0;
     for (Vec3 &x : particles.position)
-      x.z() += shift;
-    const double back = sheet.origin.x() + move_to_clearance(particles, cone, ice.initial_gap);
+      {
+        x.z() += shift;
+        if (across)
+          std::swap(x.x(), x.y());
+      }
+    move_to_clearance(particles, cone, ice.initial_gap);
+    const double back = back_of(particles);
     for (std::size_t i = 0; i < particles.size(); ++i)
       {
         particles.velocity[i] = Vec3(ice.drift().speed_at(0.0), 0.0, 0.0);
@@ -171,7 +198,7 @@ namespace floe::cases
         const auto [back, next] = ends;
         if (next == back)
           throw std::logic_error("ice_inflow: a row of the sheet holds one particle; the inflow needs two");
-        const std::size_t k = inflow.batch.add(sheet.position[back] - Vec3(d, 0.0, 0.0), sheet.radius[back],
+        const std::size_t k = inflow.batch.add(sheet.position[back] - Vec3(lattice_period(ice), 0.0, 0.0), sheet.radius[back],
                                                ice.material.density, sheet.material[back], sheet.velocity[back]);
         inflow.batch.motion[k] = ice.pusher_motion;
         back_slots.push_back(back);
@@ -180,10 +207,8 @@ namespace floe::cases
       }
     inflow.batch_bonds = lattice_bonds(inflow.batch, sheet, back_slots, ice.bonds);
     inflow.drift           = ice.drift();
-    inflow.period          = d;
-    inflow.release_x       = std::min_element(sheet.position.begin(), sheet.position.end(),
-                                              [](const Vec3 &a, const Vec3 &b) { return a.x() < b.x(); })->x() +
-                       ice.pusher_depth;
+    inflow.period          = lattice_period(ice);
+    inflow.release_x       = back_of(sheet) + ice.pusher_depth;
     inflow.held_half_width = held_half_width(ice);
     return inflow;
   }

@@ -28,7 +28,8 @@ namespace floe::cases
 
   /// The inflow boundary of the windowed sheet (IceParameters::window_length > 0) that
   /// make_ice_sheet() makes of the same parameters: the lattice's period along x is the particle
-  /// diameter, the batch one more particle at the back of each of the sheet's rows at t = 0, the
+  /// diameter (rows across the drift: d sqrt(3)), the batch one more particle at the back of each
+  /// line of centres along x at t = 0, the
   /// release line the pusher depth from the sheet's back at t = 0.
   dem::InflowParameters ice_inflow(const IceParameters &ice, const WaterParameters &water,
                                    const structure::ConeGeometry &cone);

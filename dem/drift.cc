@@ -49,6 +49,8 @@ namespace floe::dem
   {
     require_positive("drift speed (to reach a drift)", speed, "m/s");
     require_non_negative("drift distance", distance, "m");
+    if (distance == 0.0)
+      return 0.0;
     if (distance >= 0.5 * speed * ramp_time)
       return distance / speed + 0.5 * ramp_time;
     // drift_at() is monotone on [0, T]: bisection to a femtosecond's share of the ramp.

@@ -20,6 +20,10 @@ namespace floe::cases
     prm.declare_entry("particle diameter", default_text(d.particle_diameter), Double(0), "d [m]");
     prm.declare_entry("layers", std::to_string(d.n_layers), Integer(1, 100),
                       "HCP layers: 2 of 12.3 mm make 22.3 mm, near the study's 23 mm (cases.md 5)");
+    prm.declare_entry("lattice rows", "along drift", dealii::Patterns::Selection("along drift|across drift"),
+                      "which way the HCP lattice's rows of touching spheres run: along the drift (and at +-60 "
+                      "degrees to it) or across it (and at +-30 degrees to the drift); a straight crack can follow "
+                      "a row");
     declare_material(prm, d.material);
     declare_interaction(prm, d.interaction);
     declare_contact_law(prm, d.contact_law);
@@ -60,6 +64,7 @@ namespace floe::cases
     length            = prm.get_double("length");
     particle_diameter = prm.get_double("particle diameter");
     n_layers          = prm.get_integer("layers");
+    lattice_rows      = prm.get("lattice rows") == "across drift" ? LatticeRows::across_drift : LatticeRows::along_drift;
     parse_material(prm, material);
     parse_interaction(prm, interaction);
     contact_law  = parse_contact_law(prm);

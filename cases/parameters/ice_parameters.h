@@ -21,12 +21,21 @@ namespace floe::cases
     driven, ///< strips of the side strip width prescribed at the drift speed, as more ice would hold them
   };
 
+  /// Which way the HCP lattice's rows of touching spheres run (they also run at +-60 degrees to
+  /// these): a straight crack can follow a row without breaking a bond across its path.
+  enum class LatticeRows
+  {
+    along_drift,  ///< rows along x (the drift) and at +-60 degrees to it
+    across_drift, ///< rows along y and at +-30 degrees to the drift
+  };
+
   struct IceParameters
   {
     double       width             = 0.6;    ///< across the drift (y) [m]
     double       length            = 0.6;    ///< along the drift (x) [m]
     double       particle_diameter = 0.0123; ///< d [m]
     unsigned int n_layers          = 2;      ///< HCP layers [-]
+    LatticeRows  lattice_rows      = LatticeRows::along_drift;
     dem::Material               material;    ///< dem::Material's defaults: the study's model ice
     dem::InteractionProperties  interaction; ///< ice on ice: e, mu, mu_r
     dem::ContactLaw             contact_law; ///< of every contact, ice on ice and on the structure

@@ -149,21 +149,28 @@ namespace
   }
 } // namespace
 
-TEST(Inflow, AFedSheetIsTheSheetOfTheFullLengthAndCarriesItsLoad)
+class InflowOfEitherLattice : public testing::TestWithParam<cases::LatticeRows>
+{};
+
+// With the lattice's rows along the drift its period along x is d; across it, two rows, d sqrt(3).
+TEST_P(InflowOfEitherLattice, AFedSheetIsTheSheetOfTheFullLengthAndCarriesItsLoad)
 {
   const double window = 0.4, d = 0.05;
   const int    rows   = 10;
-  const cases::IceParameters ice = windowed_ice(window);
+  cases::IceParameters ice = windowed_ice(window);
+  ice.lattice_rows         = GetParam();
+  const double period      = GetParam() == cases::LatticeRows::across_drift ? std::sqrt(3.0) * d : d;
   dem::System                fed = ice_system(ice);
   const dem::Inflow          inflow = inflow_of(ice);
+  ASSERT_DOUBLE_EQ(inflow.parameters().period, period);
   const std::size_t          n0 = fed.particles().size();
-  run_to(fed, inflow, rows * d / ice.drift_speed + 0.5 * fed.time_step());
+  run_to(fed, inflow, rows * period / ice.drift_speed + 0.5 * fed.time_step());
   ASSERT_EQ(inflow.n_fed(fed), rows);
   EXPECT_EQ(fed.particles().size(), n0 + rows * inflow.parameters().batch.size());
 
-  // The fresh sheet: the same front, rows * d longer, moved by the fed sheet's drift.
+  // The fresh sheet: the same front, rows periods longer, moved by the fed sheet's drift.
   cases::IceParameters full = ice;
-  full.window_length        = window + rows * d;
+  full.window_length        = window + rows * period;
   dem::System fresh         = ice_system(full, HUGE_VAL, fed.time_step());
   const Vec3  drift(ice.drift_speed * fed.time(), 0.0, 0.0);
   // The fresh sheet's pusher strip is its back pusher depth; the fed sheet's the pusher depth
@@ -178,7 +185,7 @@ TEST(Inflow, AFedSheetIsTheSheetOfTheFullLengthAndCarriesItsLoad)
   const Vec3 load(-10.0, 0.0, 0.0);
   push_front(fed, load, d);
   push_front(fresh, load, d);
-  const int steps = 0.9 * d / ice.drift_speed / fed.time_step();
+  const int steps = 0.9 * period / ice.drift_speed / fed.time_step();
   Vec3      fed_reaction = Vec3::Zero(), fresh_reaction = Vec3::Zero();
   for (int n = 0; n < steps; ++n)
     {
@@ -192,6 +199,12 @@ TEST(Inflow, AFedSheetIsTheSheetOfTheFullLengthAndCarriesItsLoad)
   EXPECT_LT((fed_reaction - fresh_reaction).norm(), 1e-6 * fresh_reaction.norm());
   EXPECT_NEAR(fed_reaction.x(), load.x(), 0.05 * load.norm());
 }
+
+INSTANTIATE_TEST_SUITE_P(Rows, InflowOfEitherLattice,
+                         testing::Values(cases::LatticeRows::along_drift, cases::LatticeRows::across_drift),
+                         [](const testing::TestParamInfo<cases::LatticeRows> &info) {
+                           return info.param == cases::LatticeRows::across_drift ? "AcrossTheDrift" : "AlongTheDrift";
+                         });
 
 TEST(Inflow, AFloatingPusherIsFedWhereItsRowsAreNow)
 {

@@ -17,6 +17,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <set>
 #include <fstream>
 #include <string>
 #include <variant>
@@ -199,6 +200,38 @@ TEST(IceSheet, NearestSphereStandsTheGapOffTheConeAtRestAndFloatsAtItsDraft)
   const dem::SystemParameters system = cases::ice_system_parameters(scene.run, scene.ice, cone);
   for (std::size_t i = 0; i < p.size(); ++i)
     EXPECT_TRUE(system.domain->contains(p.position[i]));
+}
+
+TEST(IceSheet, TheLatticeRowsRunAlongTheDriftOrAcrossIt)
+{
+  // The directions in plan of the touching pairs within a layer, in degrees from the drift
+  // (modulo 180): the triangular layer's three row directions, 0, 60 and 120 along the drift,
+  // 30, 90 and 150 across it. Either way the sheet is as long and wide, and as dense.
+  const auto row_directions = [](const std::string &rows) {
+    const cases::Scene scene = read({"Ice/width=0.2", "Ice/length=0.15", "Ice/lattice rows=" + rows});
+    const dem::ParticleStore p = cases::make_ice_sheet(scene.ice, scene.water, scene.structure.model.cone);
+    const double d = scene.ice.particle_diameter;
+    std::set<long> directions;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        {
+          const dem::Vec3 r = p.position[j] - p.position[i];
+          if (std::abs(r.z()) < 1e-9 && std::abs(r.norm() - d) < 1e-9)
+            directions.insert(std::lround(std::fmod(std::atan2(r.y(), r.x()) * 180.0 / M_PI + 360.0, 180.0)) % 180);
+        }
+    double x_min = HUGE_VAL, x_max = -HUGE_VAL, y_min = HUGE_VAL, y_max = -HUGE_VAL;
+    for (const dem::Vec3 &x : p.position)
+      x_min = std::min(x_min, x.x()), x_max = std::max(x_max, x.x()), y_min = std::min(y_min, x.y()),
+      y_max = std::max(y_max, x.y());
+    EXPECT_NEAR(x_max - x_min, scene.ice.length, d);
+    EXPECT_NEAR(y_max - y_min, scene.ice.width, d);
+    return std::make_pair(directions, p.size());
+  };
+  const auto [along, n_along]   = row_directions("along drift");
+  const auto [across, n_across] = row_directions("across drift");
+  EXPECT_EQ(along, (std::set<long>{0, 60, 120}));
+  EXPECT_EQ(across, (std::set<long>{30, 90, 150}));
+  EXPECT_NEAR(static_cast<double>(n_across) / n_along, 1.0, 0.1);
 }
 
 TEST(IceSheet, AWaterCurrentOfTheDriftLeavesTheIntactSheetWithoutDrag)
