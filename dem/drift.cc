@@ -69,11 +69,12 @@ namespace floe::dem
   {}
 
   void
-  DriftRamp::drive(System &system) const
+  DriftRamp::drive(System &system)
   {
+    if (finished_)
+      return;
     const double t = system.time(), dt = system.time_step();
-    if (t > schedule_.ramp_time + dt)
-      return; // the first step after the ramp has set the full speed, which the driven keep
+    finished_      = t >= schedule_.ramp_time;
     // The step's mean speed, so that driven positions advance by the schedule's drift; after
     // the ramp the drift speed itself.
     const double speed =

@@ -33,8 +33,10 @@ namespace floe::dem
 
   /// Drives a system's ice by a drift schedule with a ramp: before each step through the ramp
   /// it gives every driven particle (prescribed or pushed) the step's mean drift speed along x
-  /// and, where the current follows the ice, sets the water's current to it. After the ramp
-  /// the driven particles keep their speed on their own, and it does nothing.
+  /// and, where the current follows the ice, sets the water's current to it. Once a step starts
+  /// after the ramp it sets the full speed a last time (the first step of a run restarted after
+  /// the ramp: the system was built with the current at rest) and then does nothing: the driven
+  /// particles keep their speed on their own.
   class DriftRamp
   {
   public:
@@ -43,10 +45,12 @@ namespace floe::dem
     DriftRamp(DriftSchedule schedule, std::optional<WaterParameters> water_following);
 
     /// Sets the speeds for the step from the system's time to the next. Call before each step.
-    void drive(System &system) const;
+    void drive(System &system);
 
   private:
     DriftSchedule                   schedule_;
     std::optional<WaterParameters>  water_following_;
+    bool                            finished_ = false; ///< the full speed is set
+
   };
 } // namespace floe::dem

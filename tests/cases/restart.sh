@@ -16,7 +16,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "Run/threads=1"
           --set "Ice/width=0.3" --set "Ice/length=0.2" --set "Run/progress interval=1000"
-          --set "Analysis/settling time=0.002" --set "Analysis/bin interval=0.0002")
+          --set "Analysis/settling time=0.002" --set "Analysis/bin interval=0.0002"
+          --set "Ice/drift ramp time=0.005")
 analysis=(spectrum.csv breaking_events.csv profile_depth.csv profile_polar.csv)
 if [ "$mode" == elastic ]; then
   settings+=(--set "Structure/mode=elastic" --set "Coupling/steps per exchange=3")

@@ -71,7 +71,7 @@ TEST(DriftRamp, DrivenParticlesFollowTheScheduleFreeOnesTheirOwnWayAndTheCurrent
   system.set_water(water);
   system.initialize();
   const DriftSchedule drift{0.2, 0.05};
-  const DriftRamp     ramp(drift, water);
+  DriftRamp           ramp(drift, water);
   const auto x = [&](const std::uint32_t id) { return system.particles().position[system.slot_of(id)]; };
   const auto v = [&](const std::uint32_t id) { return system.particles().velocity[system.slot_of(id)]; };
   double worst = 0.0;
