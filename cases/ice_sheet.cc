@@ -45,33 +45,35 @@ namespace floe::cases
       return horizontal * slope - r;
     }
 
-    double
+    /// The clearance [m] of the sphere nearest the cone's surface, and the rate [-] at which it
+    /// falls as the sheet moves along +x, were that sphere on the cone's axis: the sine of the
+    /// face's angle, 1 on the shaft.
+    std::pair<double, double>
     nearest_clearance(const dem::ParticleStore &particles, const structure::ConeGeometry &cone)
     {
-      double nearest = HUGE_VAL;
+      double nearest = HUGE_VAL, z = 0.0;
       for (std::size_t i = 0; i < particles.size(); ++i)
-        nearest = std::min(nearest, surface_clearance(cone, particles.position[i], particles.radius[i]));
-      return nearest;
+        if (const double c = surface_clearance(cone, particles.position[i], particles.radius[i]); c < nearest)
+          nearest = c, z = particles.position[i].z();
+      return {nearest, z < -cone.neck_depth ? 1.0 : std::sin(cone.cone_angle_degrees * M_PI / 180.0)};
     }
 
-    /// Moves @p particles along x until their nearest sphere stands @p gap off the cone's surface;
-    /// returns the move [m]. The spheres nearest the cone lie on its axis, where the clearance
-    /// falls by the sine of the cone's angle per metre moved; a few passes settle the rest.
-    double
+    /// Moves @p particles along x until their nearest sphere stands @p gap off the cone's surface.
+    /// The spheres nearest the cone lie on its axis, where the clearance falls at the face's rate
+    /// per metre moved; a few passes settle the rest.
+    void
     move_to_clearance(dem::ParticleStore &particles, const structure::ConeGeometry &cone, const double gap)
     {
-      const double slope = std::sin(cone.cone_angle_degrees * M_PI / 180.0);
-      double       moved = 0.0;
-      for (int pass = 0; pass < 8; ++pass)
+      for (int pass = 0; pass < 20; ++pass)
         {
-          const double step = (nearest_clearance(particles, cone) - gap) / slope;
+          const auto [clearance, rate] = nearest_clearance(particles, cone);
+          const double step             = (clearance - gap) / rate;
           if (std::abs(step) < 1.0e-12)
-            break;
+            return;
           for (Vec3 &x : particles.position)
             x.x() += step;
-          moved += step;
         }
-      return moved;
+      throw std::logic_error("make_ice_sheet: the sheet's clearance to the cone did not settle at the initial gap");
     }
 
     /// The smallest x of @p particles' centres: the sheet's back [m].
@@ -82,15 +84,6 @@ namespace floe::cases
       for (const Vec3 &x : particles.position)
         back = std::min(back, x.x());
       return back;
-    }
-
-    /// The lattice's period along the drift [m]: its rows' spacing d along them, or two rows of
-    /// d sqrt(3) / 2 across them.
-    double
-    lattice_period(const IceParameters &ice)
-    {
-      return ice.lattice_rows == LatticeRows::across_drift ? std::sqrt(3.0) * ice.particle_diameter
-                                                           : ice.particle_diameter;
     }
 
     /// The half width of the band across the drift between the driven side strips [m]; infinite
@@ -198,7 +191,7 @@ namespace floe::cases
         const auto [back, next] = ends;
         if (next == back)
           throw std::logic_error("ice_inflow: a row of the sheet holds one particle; the inflow needs two");
-        const std::size_t k = inflow.batch.add(sheet.position[back] - Vec3(lattice_period(ice), 0.0, 0.0), sheet.radius[back],
+        const std::size_t k = inflow.batch.add(sheet.position[back] - Vec3(ice.lattice_period(), 0.0, 0.0), sheet.radius[back],
                                                ice.material.density, sheet.material[back], sheet.velocity[back]);
         inflow.batch.motion[k] = ice.pusher_motion;
         back_slots.push_back(back);
@@ -207,7 +200,7 @@ namespace floe::cases
       }
     inflow.batch_bonds = lattice_bonds(inflow.batch, sheet, back_slots, ice.bonds);
     inflow.drift           = ice.drift();
-    inflow.period          = lattice_period(ice);
+    inflow.period          = ice.lattice_period();
     inflow.release_x       = back_of(sheet) + ice.pusher_depth;
     inflow.held_half_width = held_half_width(ice);
     return inflow;

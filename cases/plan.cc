@@ -66,7 +66,7 @@ namespace floe::cases
       if (simulation.inflow)
         {
           const dem::InflowParameters &inflow = simulation.inflow->parameters();
-          std::printf("; back: an inflow boundary feeding a row of %zu particles every %.4g s (the window stays "
+          std::printf("; back: an inflow boundary feeding a row of %zu particles every %.4g s at the drift speed (the window stays "
                       "%.4g m long; particles past x = %.4g m, the rubble clearance downstream of the cone's back, are cleared)",
                       inflow.batch.size(), inflow.period / inflow.drift.speed, ice.window_length,
                       ice_system_parameters(scene.run, ice, scene.structure.model.cone).domain->upper.x());
@@ -86,10 +86,15 @@ namespace floe::cases
       else
         {
           const dem::DriftSchedule drift = scene.ice.drift();
-          const double contact  = drift.speed > 0.0 ? drift.time_to_drift(scene.ice.initial_gap) : 0.0;
-          const double settling = settling_time(scene.analysis, scene.structure.model.cone, drift, contact);
+          // The gap is square to the cone's face: the ice on its axis closes it drifting gap / sin(angle).
+          const structure::ConeGeometry &cone = scene.structure.model.cone;
+          const double contact =
+            drift.speed > 0.0
+              ? drift.time_to_drift(scene.ice.initial_gap / std::sin(cone.cone_angle_degrees * M_PI / 180.0))
+              : 0.0;
+          const double settling = settling_time(scene.analysis, cone, drift, contact);
           start                 = contact + settling;
-          std::printf("analysis window: from the first contact (t = %.3g s, when the ice has drifted the initial "
+          std::printf("analysis window: from the first contact (t = %.3g s, when the ice has closed the initial "
                       "gap, at %.3g m/s) plus %.3g s of settling",
                       contact, drift.speed_at(contact), settling);
         }

@@ -83,8 +83,9 @@ namespace floe::cases
     if (window_length > 0.0)
       dem::require_in_range("Ice/window length (0 for none)", window_length, "m", 4.0 * pusher_depth,
                             dem::Bound::closed, HUGE_VAL, dem::Bound::open);
-    dem::require_in_range("Ice/pusher depth", pusher_depth, "m", particle_diameter, dem::Bound::closed,
-                          0.5 * sheet_length(), dem::Bound::closed);
+    // At least one period of the lattice along the drift: an inflow's batch is fed inside it.
+    dem::require_in_range("Ice/pusher depth (at least the lattice's period along the drift)", pusher_depth, "m",
+                          lattice_period(), dem::Bound::closed, 0.5 * sheet_length(), dem::Bound::closed);
     dem::require_in_range("Ice/side strip width", side_strip_width, "m", particle_diameter, dem::Bound::closed,
                           0.25 * width, dem::Bound::closed);
   }

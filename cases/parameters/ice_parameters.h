@@ -11,6 +11,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <cmath>
+
 namespace floe::cases
 {
   /// How the sheet's sides (y = +-width/2) are held.
@@ -58,6 +60,12 @@ namespace floe::cases
 
     /// The sheet's length at t = 0: the window where there is one, else `length` [m].
     double sheet_length() const { return window_length > 0.0 ? window_length : length; }
+    /// The lattice's period along the drift [m]: its rows' spacing d along them, or two rows of
+    /// d sqrt(3) / 2 across them.
+    double lattice_period() const
+    {
+      return lattice_rows == LatticeRows::across_drift ? std::sqrt(3.0) * particle_diameter : particle_diameter;
+    }
     /// The drift speed against time: the ramp, then the drift speed.
     dem::DriftSchedule drift() const { return {drift_speed, drift_ramp_time}; }
 
