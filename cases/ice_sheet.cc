@@ -34,15 +34,21 @@ namespace floe::cases
       return front - ice.sheet_length();
     }
 
+    /// The distance square to the cone's surface per metre of horizontal distance at height @p z
+    /// [-]: the sine of the face's angle down to the neck, 1 on the vertical shaft below.
+    double
+    face_rate(const structure::ConeGeometry &cone, const double z)
+    {
+      return z < -cone.neck_depth ? 1.0 : std::sin(cone.cone_angle_degrees * M_PI / 180.0);
+    }
+
     /// The clearance [m] between a sphere (centre @p x, radius @p r) and the cone's surface: the
-    /// distance from the centre to the face through the centre's height, less the radius. The
-    /// face is inclined at the cone's angle down to the neck and vertical (the shaft) below.
+    /// distance from the centre to the face through the centre's height, less the radius.
     double
     surface_clearance(const structure::ConeGeometry &cone, const Vec3 &x, const double r)
     {
       const double horizontal = std::hypot(x.x() - cone.centre.x(), x.y() - cone.centre.y()) - cone.radius_at(x.z());
-      const double slope      = x.z() < -cone.neck_depth ? 1.0 : std::sin(cone.cone_angle_degrees * M_PI / 180.0);
-      return horizontal * slope - r;
+      return horizontal * face_rate(cone, x.z()) - r;
     }
 
     /// The clearance [m] of the sphere nearest the cone's surface, and the rate [-] at which it
@@ -55,7 +61,7 @@ namespace floe::cases
       for (std::size_t i = 0; i < particles.size(); ++i)
         if (const double c = surface_clearance(cone, particles.position[i], particles.radius[i]); c < nearest)
           nearest = c, z = particles.position[i].z();
-      return {nearest, z < -cone.neck_depth ? 1.0 : std::sin(cone.cone_angle_degrees * M_PI / 180.0)};
+      return {nearest, face_rate(cone, z)};
     }
 
     /// Moves @p particles along x until their nearest sphere stands @p gap off the cone's surface.
@@ -154,9 +160,10 @@ namespace floe::cases
       }
     move_to_clearance(particles, cone, ice.initial_gap);
     const double back = back_of(particles);
+    const Vec3   start_velocity(ice.drift().speed_at(0.0), 0.0, 0.0);
     for (std::size_t i = 0; i < particles.size(); ++i)
       {
-        particles.velocity[i] = Vec3(ice.drift().speed_at(0.0), 0.0, 0.0);
+        particles.velocity[i] = start_velocity;
         if (particles.position[i].x() < back + ice.pusher_depth ||
             std::abs(particles.position[i].y()) > held_half_width(ice))
           particles.motion[i] = ice.pusher_motion;

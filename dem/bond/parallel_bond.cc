@@ -436,7 +436,7 @@ namespace floe::dem
     require_positive("bond/tensile_strength", tensile_strength, "Pa");
     require_positive("bond/shear_strength", shear_strength, "Pa");
     require_in_range("bond/formation_gap", formation_gap, "", 0.0, Bound::closed, 0.5, Bound::closed);
-    require_in_range("Ice/Bonds/damping ratio", damping_ratio, "", 0.0, Bound::closed, 1.0, Bound::closed);
+    require_in_range("bond/damping_ratio", damping_ratio, "", 0.0, Bound::closed, 1.0, Bound::closed);
   }
 
   ParallelBondModel::ParallelBondModel(const ParallelBondParameters &parameters)
