@@ -45,10 +45,17 @@ namespace floe::cases
       std::printf("structure: %s, %zu FE cells", structure::to_string(s->mode()).c_str(), s->n_fe_cells());
       if (simulation.loop->flexible())
         {
-          std::printf(", %zu degrees of freedom, exchange every %u DEM steps\nnatural frequencies [Hz]:",
-                      s->cost().dofs, simulation.loop->steps_per_exchange());
-          for (const double f : s->natural_frequencies())
+          const std::vector<double> in_water = s->natural_frequencies(), in_air = s->natural_frequencies_in_air();
+          std::printf(", %zu degrees of freedom, exchange every %u DEM steps\nnatural frequencies [Hz]%s:",
+                      s->cost().dofs, simulation.loop->steps_per_exchange(), in_air == in_water ? "" : " in water");
+          for (const double f : in_water)
             std::printf(" %.4g", f);
+          if (in_air != in_water)
+            {
+              std::printf("; in air:");
+              for (const double f : in_air)
+                std::printf(" %.4g", f);
+            }
         }
       std::printf("\n");
     }

@@ -12,6 +12,7 @@
 #include <deal.II/numerics/data_postprocessor.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -90,6 +91,8 @@ namespace floe::structure
     , fe_(FE_Q<3>(degree), 3)
     , dof_handler_(triangulation)
     , lumped_mass_(supports.mass_boundary != numbers::invalid_boundary_id ? supports.lumped_mass : 0.0)
+    , has_added_mass_(std::any_of(supports.added_mass.begin(), supports.added_mass.end(),
+                                  [](const AddedMass &a) { return a.density > 0.0; }))
   {
     Timer timer;
     dof_handler_.distribute_dofs(fe_);
@@ -101,6 +104,8 @@ namespace floe::structure
     DoFTools::make_sparsity_pattern(dof_handler_, pattern, constraints_, false);
     mass_.reinit(pattern);
     stiffness_.reinit(pattern);
+    if (has_added_mass_)
+      added_mass_.reinit(pattern);
     assemble(supports);
     assembly_seconds_ = timer.wall_time();
   }
@@ -118,7 +123,8 @@ namespace floe::structure
     const QGauss<3>    quadrature(degree + 1);
     const QGauss<2>    face_quadrature(degree + 1);
     FEValues<3>     fe_values(mapping_, fe_, quadrature, update_values | update_gradients | update_JxW_values);
-    FEFaceValues<3> face_values(mapping_, fe_, face_quadrature, update_values | update_JxW_values);
+    FEFaceValues<3> face_values(mapping_, fe_, face_quadrature,
+                                update_values | update_JxW_values | update_normal_vectors | update_quadrature_points);
     const FEValuesExtractors::Vector displacement(0);
 
     const auto on = [](const auto &face, const types::boundary_id id) {
@@ -137,7 +143,7 @@ namespace floe::structure
 
     const unsigned int n = fe_.n_dofs_per_cell();
     const double lambda = material_.lame_lambda(), mu = material_.shear_modulus(), rho = material_.density;
-    FullMatrix<double> cell_mass(n, n), cell_stiffness(n, n);
+    FullMatrix<double> cell_mass(n, n), cell_stiffness(n, n), cell_added_mass(n, n);
     std::vector<SymmetricTensor<2, 3>> strain(n);
     std::vector<Tensor<1, 3>> value(n);
     std::vector<types::global_dof_index> dof_indices(n);
@@ -151,10 +157,29 @@ namespace floe::structure
                                       face_values[displacement].value(j, q)) * face_values.JxW(q);
     };
 
+    // The water's areal mass density * r |n_h| / 2 on the horizontal components, below the waterline.
+    const auto add_water_term = [&](const double density) {
+      for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+        {
+          const Point<3>     &x = face_values.quadrature_point(q);
+          const Tensor<1, 3> &normal = face_values.normal_vector(q);
+          if (x[2] >= supports.waterline)
+            continue;
+          const double r = std::hypot(x[0] - supports.axis[0], x[1] - supports.axis[1]);
+          const double areal_mass = density * r * std::hypot(normal[0], normal[1]) / 2.0;
+          for (unsigned int i = 0; i < n; ++i)
+            for (unsigned int j = 0; j < n; ++j)
+              {
+                const Tensor<1, 3> a = face_values[displacement].value(i, q), b = face_values[displacement].value(j, q);
+                cell_added_mass(i, j) += areal_mass * (a[0] * b[0] + a[1] * b[1]) * face_values.JxW(q);
+              }
+        }
+    };
+
     for (const auto &cell : dof_handler_.active_cell_iterators())
       {
         fe_values.reinit(cell);
-        cell_mass = 0.0, cell_stiffness = 0.0;
+        cell_mass = 0.0, cell_stiffness = 0.0, cell_added_mass = 0.0;
         for (unsigned int q = 0; q < quadrature.size(); ++q)
           {
             for (unsigned int i = 0; i < n; ++i)
@@ -177,24 +202,42 @@ namespace floe::structure
         for (const unsigned int f : cell->face_indices())
           {
             const bool springs = on(cell->face(f), supports.springs), mass = on(cell->face(f), supports.mass_boundary);
-            if (!springs && !mass)
+            const auto water = std::find_if(supports.added_mass.begin(), supports.added_mass.end(),
+                                            [&](const AddedMass &a) { return on(cell->face(f), a.boundary); });
+            const bool wetted = water != supports.added_mass.end() && water->density > 0.0;
+            if (!springs && !mass && !wetted)
               continue;
             face_values.reinit(cell, f);
             if (springs)
               add_face_term(cell_stiffness, supports.spring_stiffness);
             if (mass)
               add_face_term(cell_mass, surface_density);
+            if (wetted)
+              add_water_term(water->density);
           }
         cell->get_dof_indices(dof_indices);
+        if (has_added_mass_)
+          {
+            cell_mass.add(1.0, cell_added_mass);
+            constraints_.distribute_local_to_global(cell_added_mass, dof_indices, added_mass_);
+          }
         constraints_.distribute_local_to_global(cell_mass, dof_indices, mass_);
         constraints_.distribute_local_to_global(cell_stiffness, dof_indices, stiffness_);
       }
     mass_.compress(VectorOperation::add);
     stiffness_.compress(VectorOperation::add);
+    if (has_added_mass_)
+      added_mass_.compress(VectorOperation::add);
     for (types::global_dof_index i = 0; i < dof_handler_.n_dofs(); ++i)
       if (constraints_.is_constrained(i))
-        mass_.set(i, i, stiffness_.diag_element(i) / constrained_eigenvalue);
+        {
+          mass_.set(i, i, stiffness_.diag_element(i) / constrained_eigenvalue);
+          if (has_added_mass_)
+            added_mass_.set(i, i, 0.0);
+        }
     mass_.compress(VectorOperation::insert);
+    if (has_added_mass_)
+      added_mass_.compress(VectorOperation::insert);
   }
 
   SurfaceInterpolation

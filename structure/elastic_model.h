@@ -28,7 +28,17 @@ namespace floe::structure
   /// x^T A x (energies: v^T M v, u^T K u).
   double quadratic_form(const dealii::TrilinosWrappers::SparseMatrix &a, const FeVector &x);
 
-  /// Where the solid is held and where extra mass sits.
+  /// Water that moves with a boundary of the solid below the waterline, horizontally: per unit
+  /// height density * pi r^2, r the boundary's distance from the vertical axis. On the boundary it
+  /// is the areal mass density * r |n_h| / 2 (n_h the horizontal part of the unit normal), which
+  /// integrates to that over every strip of a cylinder or a cone.
+  struct AddedMass
+  {
+    dealii::types::boundary_id boundary;
+    double                     density; ///< C_a rho_w outside, rho_w on a flooded inside [kg/m^3]
+  };
+
+  /// Where the solid is held, where extra mass sits, and the water round it.
   struct Supports
   {
     /// Boundary whose displacement is zero; invalid_boundary_id: none (a free solid).
@@ -39,6 +49,10 @@ namespace floe::structure
     /// Boundary carrying lumped_mass [kg], spread uniformly over its area.
     dealii::types::boundary_id mass_boundary = dealii::numbers::invalid_boundary_id;
     double                     lumped_mass   = 0.0;
+    /// The wetted boundaries and the water's level and axis.
+    std::vector<AddedMass> added_mass;
+    double                 waterline = 0.0;                       ///< z [m]
+    dealii::Point<2>       axis      = dealii::Point<2>(0.0, 0.0); ///< (x, y) of the vertical axis [m]
   };
 
   /// The sparse map P from FE coefficients to the displacement at given points (3 rows per
@@ -70,7 +84,11 @@ namespace floe::structure
     const dealii::DoFHandler<3>          &dof_handler() const { return dof_handler_; }
     const dealii::Mapping<3>             &mapping() const { return mapping_; }
     const dealii::AffineConstraints<double> &constraints() const { return constraints_; }
+    /// M: the solid's, the lumped mass's and the water's added mass (what the dynamics use).
     const dealii::TrilinosWrappers::SparseMatrix &mass_matrix() const { return mass_; }
+    /// The water's part of M (zero on constrained DoFs); empty when the solid is in air.
+    const dealii::TrilinosWrappers::SparseMatrix &added_mass_matrix() const { return added_mass_; }
+    bool has_added_mass() const { return has_added_mass_; }
     const dealii::TrilinosWrappers::SparseMatrix &stiffness_matrix() const { return stiffness_; }
     FeVector make_vector() const; ///< zero, of size n_dofs
     double   assembly_seconds() const { return assembly_seconds_; }
@@ -78,7 +96,7 @@ namespace floe::structure
     /// P for the given points of the solid.
     SurfaceInterpolation interpolation(const std::vector<SurfacePoint> &points) const;
 
-    /// Total mass [kg]: rho times the volume, plus the lumped mass.
+    /// Total mass [kg]: rho times the volume, plus the lumped mass (the water's not included).
     double total_mass() const;
 
     /// Writes @p file (.vtu): displacement [m], velocity [m/s] and von Mises stress [Pa] on the
@@ -98,8 +116,9 @@ namespace floe::structure
     dealii::FESystem<3>               fe_;
     dealii::DoFHandler<3>             dof_handler_;
     dealii::AffineConstraints<double> constraints_;
-    dealii::TrilinosWrappers::SparseMatrix mass_, stiffness_;
+    dealii::TrilinosWrappers::SparseMatrix mass_, stiffness_, added_mass_;
     double                            lumped_mass_;
+    bool                              has_added_mass_;
     double                            assembly_seconds_ = 0.0;
   };
 } // namespace floe::structure

@@ -25,8 +25,15 @@ namespace floe::structure
   }
 
   Modes
-  compute_modes(const ElasticModel &model, const unsigned int n_modes)
+  compute_modes(const ElasticModel &model, const unsigned int n_modes, const ModeMass mass)
   {
+    TrilinosWrappers::SparseMatrix dry_mass;
+    if (mass == ModeMass::in_air && model.has_added_mass())
+      {
+        dry_mass.copy_from(model.mass_matrix());
+        dry_mass.add(-1.0, model.added_mass_matrix());
+      }
+    const TrilinosWrappers::SparseMatrix &m = dry_mass.m() > 0 ? dry_mass : model.mass_matrix();
     if (n_modes + 2 >= model.n_dofs())
       throw ParameterError("parameter 'Structure/modes' = " + std::to_string(n_modes) +
                            " needs a finer mesh (the model has " + std::to_string(model.n_dofs()) +
@@ -37,7 +44,7 @@ namespace floe::structure
     ArpackSolver solver(control, ArpackSolver::AdditionalData(n_arnoldi, ArpackSolver::largest_magnitude, true));
     std::vector<std::complex<double>> eigenvalues(n_modes);
     std::vector<FeVector> vectors(n_modes, model.make_vector());
-    solver.solve(model.stiffness_matrix(), model.mass_matrix(), inverse, eigenvalues, vectors, n_modes);
+    solver.solve(model.stiffness_matrix(), m, inverse, eigenvalues, vectors, n_modes);
 
     std::vector<unsigned int> order(n_modes);
     std::iota(order.begin(), order.end(), 0u);
@@ -48,13 +55,13 @@ namespace floe::structure
       {
         FeVector phi = vectors[k];
         model.constraints().set_zero(phi);
-        model.mass_matrix().vmult(m_phi, phi);
+        m.vmult(m_phi, phi);
         phi /= std::sqrt(phi * m_phi);
         // ARPACK's own failures are reported only in debug builds of deal.II: check each pair.
         const double lambda = eigenvalues[k].real();
         FeVector k_phi = model.make_vector(), residual = model.make_vector();
         model.stiffness_matrix().vmult(k_phi, phi);
-        model.mass_matrix().vmult(residual, phi);
+        m.vmult(residual, phi);
         residual.sadd(-lambda, 1.0, k_phi);
         model.constraints().set_zero(residual);
         if (!(lambda > 0.0) || residual.l2_norm() > 1e-6 * k_phi.l2_norm())

@@ -23,8 +23,16 @@ namespace floe::structure
     std::vector<double> frequencies_hz() const;
   };
 
+  /// Which mass matrix the modes solve with: M as the dynamics use it (with the water's added
+  /// mass, where the model has one), or M without the water (the structure in air).
+  enum class ModeMass
+  {
+    in_water,
+    in_air
+  };
+
   /// The @p n_modes lowest modes of a clamped or sprung model (K must be positive definite).
-  Modes compute_modes(const ElasticModel &model, unsigned int n_modes);
+  Modes compute_modes(const ElasticModel &model, unsigned int n_modes, ModeMass mass = ModeMass::in_water);
 
   /// The reduced model: modal coordinates q and q' advanced exactly under a load constant over
   /// each step of length dt.

@@ -22,8 +22,11 @@ namespace floe::structure
       return Point<2>(t[1], -t[0]);
     }
 
-    /// The inner surface: each profile point moved inwards by the thickness along the normal,
-    /// mitred (the bisector scaled by 1 / cos of half the corner) where two segments meet.
+    /// The inner surface: the outer one moved inwards by the thickness normal to each segment.
+    /// Where two segments meet at a corner the point is mitred (the bisector scaled by 1 / cos of
+    /// half the corner); elsewhere (the ends, and points between segments in line, such as the
+    /// waterline) it moves horizontally onto the offset line, so that each station of the mesh
+    /// lies at one height and the waterline is a mesh line inside as well as outside.
     std::vector<Point<2>>
     inner_profile(const ShellDescription &shell)
     {
@@ -32,16 +35,11 @@ namespace floe::structure
       std::vector<Point<2>> inner(n);
       for (std::size_t k = 0; k < n; ++k)
         {
-          Point<2> m;
-          if (k == 0)
-            m = segment_normal(p[0], p[1]);
-          else if (k == n - 1)
-            m = segment_normal(p[n - 2], p[n - 1]);
-          else
-            {
-              const Point<2> n1 = segment_normal(p[k - 1], p[k]), n2 = segment_normal(p[k], p[k + 1]);
-              m = Point<2>((n1 + n2) / (1.0 + n1 * n2));
-            }
+          const Point<2> n1 = segment_normal(p[k == 0 ? 0 : k - 1], p[k == 0 ? 1 : k]);
+          const Point<2> n2 = k + 1 < n ? segment_normal(p[k], p[k + 1]) : n1;
+          constexpr double in_line = 1.0 - 1e-12; // cosine between the segments' normals
+          const Point<2>   m = n1 * n2 < in_line || n1[0] <= 0.0 ? Point<2>((n1 + n2) / (1.0 + n1 * n2))
+                                                                 : Point<2>(1.0 / n1[0], 0.0);
           inner[k] = Point<2>(p[k] - shell.thickness * m);
         }
       return inner;

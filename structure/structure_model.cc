@@ -117,6 +117,9 @@ namespace floe::structure
       {
         Timer timer;
         modes        = compute_modes(model, std::max(2u, p.n_modes));
+        frequencies_in_air = model.has_added_mass()
+                               ? compute_modes(model, std::max(2u, p.n_modes), ModeMass::in_air).frequencies_hz()
+                               : modes.frequencies_hz();
         mode_seconds = timer.wall_time();
         // The first two distinct frequencies: an axisymmetric structure's modes come in pairs.
         const std::vector<double> f = modes.frequencies_hz();
@@ -142,6 +145,14 @@ namespace floe::structure
           s.clamped = boundary::foundation;
         s.mass_boundary = boundary::top;
         s.lumped_mass   = p.top_mass;
+        if (p.water.any())
+          {
+            s.added_mass.push_back({boundary::wetted, p.water.added_mass_coefficient * p.water.density});
+            if (p.water.flooded)
+              s.added_mass.push_back({boundary::inner, p.water.density});
+            s.waterline = 0.0;
+            s.axis      = Point<2>(p.cone.centre.x(), p.cone.centre.y());
+          }
         return s;
       }
 
@@ -152,6 +163,7 @@ namespace floe::structure
 
       ElasticModel         model;
       Modes                modes;
+      std::vector<double>  frequencies_in_air; ///< [Hz]
       double               mode_seconds = 0.0, mass_damping = 0.0, stiffness_damping = 0.0;
       SurfaceInterpolation to_surface;
     };
@@ -200,6 +212,7 @@ namespace floe::structure
         return {integrator_->kinetic_energy(), integrator_->strain_energy(), integrator_->external_work()};
       }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
+      std::vector<double> natural_frequencies_in_air() const override { return fe_.frequencies_in_air; }
       bool write_modes(const std::string &file) const override
       {
         fe_.write_modes(file);
@@ -299,6 +312,7 @@ namespace floe::structure
         return {integrator_.kinetic_energy(), integrator_.strain_energy(), external_work_};
       }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
+      std::vector<double> natural_frequencies_in_air() const override { return fe_.frequencies_in_air; }
       bool write_modes(const std::string &file) const override
       {
         fe_.write_modes(file);

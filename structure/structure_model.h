@@ -68,7 +68,10 @@ namespace floe::structure
                                 std::vector<Eigen::Vector3d> &velocity) const;
 
     virtual StructureEnergy     energy() const { return {}; }
-    virtual std::vector<double> natural_frequencies() const { return {}; } ///< [Hz]
+    /// [Hz], of the structure as it runs: in water, with the added mass, where the scene has water.
+    virtual std::vector<double> natural_frequencies() const { return {}; }
+    /// [Hz], the same modes without the water's added mass.
+    virtual std::vector<double> natural_frequencies_in_air() const { return {}; }
     virtual StructureCost       cost() const { return {}; }
     /// Writes the deformed structure with its stress (.vtu); false where there is nothing to
     /// write beyond the surface (rigid).

@@ -110,6 +110,10 @@ namespace floe::structure
     check_parameter(section + "/foundation stiffness", foundation_stiffness, "Pa/m",
                     ValidRange::non_negative());
     check_parameter(section + "/top mass", top_mass, "kg", ValidRange::non_negative());
+    check_parameter(section + "/added mass coefficient", water.added_mass_coefficient, "", ValidRange::closed(0.0, 10.0));
+    if (solid && water.flooded)
+      throw ParameterError("parameter '" + section + "/flooded' = true needs a hollow structure ('" + section +
+                           "/solid' = false): a solid has no inside to flood");
     check_parameter(section + "/damping ratio 1", damping.ratio_1, "", ValidRange::closed_open(0.0, 1.0));
     check_parameter(section + "/damping ratio 2", damping.ratio_2, "", ValidRange::closed_open(0.0, 1.0));
     check_parameter(section + "/damping frequency 1", damping.frequency_1, "Hz", ValidRange::non_negative());

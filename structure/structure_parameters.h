@@ -52,6 +52,20 @@ namespace floe::structure
     std::pair<double, double> coefficients(double f_1, double f_2) const;
   };
 
+  /// The water round the structure's submerged part, below the waterline z = 0, as added mass
+  /// (strip theory): per unit height C_a rho_w pi r^2 outside and, with the wall's inside flooded,
+  /// rho_w pi r_i^2 inside, on the horizontal motion only (the water does not follow the wall
+  /// along its axis). C_a = 1 is a circular cylinder in potential flow; the shell's ovalling
+  /// modes, whose true added mass per area falls as 1/n, get somewhat too much.
+  struct SurroundingWater
+  {
+    double density                = 0.0;   ///< rho_w [kg/m^3]; 0: in air (the scene sets Water/density)
+    double added_mass_coefficient = 1.0;   ///< C_a [-]
+    bool   flooded                = false; ///< the wall's inside filled with water up to the waterline
+
+    bool any() const { return density > 0.0 && (added_mass_coefficient > 0.0 || flooded); }
+  };
+
   /// The structure of a scene.
   struct StructureParameters
   {
@@ -68,6 +82,7 @@ namespace floe::structure
     ElasticMaterial material;
     double          foundation_stiffness = 0.0; ///< springs per area [Pa/m]; 0: clamped
     double          top_mass             = 0.0; ///< lumped on the top face [kg]
+    SurroundingWater water;
     RayleighDamping damping;
     TimeIntegration integration;
     unsigned int    n_modes = 6; ///< natural modes computed (and kept by the modal model)

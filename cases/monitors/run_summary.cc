@@ -83,7 +83,8 @@ namespace floe::cases
             {"assembly_s", cost.assembly},
             {"factorization_s", cost.factorization},
             {"modes_s", cost.modes},
-            {"natural_frequencies_hz", s->natural_frequencies()}};
+            {"natural_frequencies_hz", s->natural_frequencies()},
+            {"natural_frequencies_in_air_hz", s->natural_frequencies_in_air()}};
   }
 
   // The load analysis's statistics over its window, each with its uncertainty.

@@ -249,6 +249,7 @@ namespace floe::cases
     if (scene.water.current_follows_drift)
       scene.water.model.current_velocity = dem::Vec3(scene.ice.drift_speed, 0.0, 0.0);
     scene.structure.parse(prm);
+    scene.structure.model.water.density = scene.water.enabled ? scene.water.model.density : 0.0;
     CouplingTopic::parse(prm, scene.coupling);
     scene.analysis.parse(prm);
     return scene;

@@ -54,6 +54,12 @@ namespace floe::cases
       prm.declare_entry("foundation stiffness", default_text(d.foundation_stiffness), Double(0),
                         "springs at the foundation [Pa/m]; 0: clamped");
       prm.declare_entry("top mass", default_text(d.top_mass), Double(0), "lumped on the top face [kg]");
+      prm.declare_entry("added mass coefficient", default_text(d.water.added_mass_coefficient), Double(0, 10),
+                        "C_a: the water below the waterline moves with the structure horizontally, C_a rho_w pi r^2 per "
+                        "unit height (1: a circular cylinder; 0: none; no water without Water/enabled) [-]");
+      prm.declare_entry("flooded", d.water.flooded ? "true" : "false", Bool(),
+                        "the wall's inside filled with water up to the waterline, moving with it (rho_w pi r_i^2 per "
+                        "unit height)");
       prm.declare_entry("damping ratio 1", default_text(d.damping.ratio_1), Double(0, 1),
                         "Rayleigh: zeta at frequency 1 [-]");
       prm.declare_entry("damping ratio 2", default_text(d.damping.ratio_2), Double(0, 1),
@@ -89,6 +95,8 @@ namespace floe::cases
       m.material.density            = prm.get_double("density");
       m.foundation_stiffness        = prm.get_double("foundation stiffness");
       m.top_mass                    = prm.get_double("top mass");
+      m.water.added_mass_coefficient = prm.get_double("added mass coefficient");
+      m.water.flooded               = prm.get_bool("flooded");
       m.damping.ratio_1             = prm.get_double("damping ratio 1");
       m.damping.ratio_2             = prm.get_double("damping ratio 2");
       m.damping.frequency_1         = prm.get_double("damping frequency 1");
