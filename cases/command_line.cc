@@ -11,7 +11,7 @@ namespace floe::cases
 {
   namespace
   {
-    const std::string usage = "usage: floe run|check SCENE.prm [--set section/key=value ...] [-o DIR]"
+    const std::string usage = "usage: floe run|check SCENE.prm [--set section/key=value ...] [-o DIR] (check: [--modes])"
                               " | floe run --restart DIR [--set \"Run/end time=T\"]"
                               " | floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T]"
                               " [--set ...] [-o DIR]"
@@ -65,6 +65,11 @@ namespace floe::cases
           if (option == "--grid" && c.command == "sweep")
             {
               c.grid = true;
+              continue;
+            }
+          if (option == "--modes" && c.command == "check")
+            {
+              c.converge_modes = true;
               continue;
             }
           if (!takes_value(option, c))
@@ -148,8 +153,10 @@ namespace floe::cases
            "      VTK for ParaView, checkpoints. SIGINT or SIGTERM writes a checkpoint and stops.\n"
            "  floe run --restart DIR [--set \"Run/end time=T\"]\n"
            "      continues the run in DIR from its checkpoint (only Run/... may change)\n"
-           "  floe check SCENE.prm [--set ...]\n"
-           "      reads the scene and prints what it would build, its time step and expected run time\n"
+           "  floe check SCENE.prm [--modes] [--set ...]\n"
+           "      reads the scene and prints what it would build, its time step and expected run time;\n"
+           "      --modes: also how many of a flexible structure's natural frequencies are converged, against\n"
+           "      the structure meshed twice as finely (minutes on a fine mesh)\n"
            "  floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T] [--set ...] [-o DIR]\n"
            "      a four-point bending scene: the bond strength that gives the flexural strength SIGMA [Pa]\n"
            "  floe sweep SCENE.prm --vary \"section/key=v1,v2,...\" [--vary ...] [--grid] [--reference K]\n"

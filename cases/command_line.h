@@ -28,6 +28,7 @@ namespace floe::cases
     std::vector<std::string> varied;        ///< sweep: "section/key=v1,v2,...", one per --vary
     bool                     grid = false;  ///< sweep: every combination of the varied values
     std::size_t              reference = 0; ///< sweep: the member the others are compared with
+    bool                     converge_modes = false; ///< check: the modes against a finer mesh
   };
 
   /// Throws dem::InputError with the usage for a command line that is not one of the above; a

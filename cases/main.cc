@@ -50,7 +50,7 @@ namespace
     if (scene.run.threads > 0)
       omp_set_num_threads(scene.run.threads);
     cases::Run run(scene, prm, {c.scene_file, c.output, c.restart});
-    run.print_plan();
+    run.print_plan(c.converge_modes);
     return c.command == "check" ? 0 : run.run();
   }
 } // namespace

@@ -2,9 +2,11 @@
 
 #include "cases/ice_sheet.h"
 #include "cases/monitors/load_analysis.h"
+#include "structure/structure_model.h"
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -37,7 +39,7 @@ namespace floe::cases
     }
 
     void
-    print_structure(const Simulation &simulation)
+    print_structure(const Simulation &simulation, const structure::StructureParameters &p)
     {
       const structure::Structure *s = simulation.structure.get();
       if (!s)
@@ -46,8 +48,13 @@ namespace floe::cases
       if (simulation.loop->flexible())
         {
           const std::vector<double> in_water = s->natural_frequencies(), in_air = s->natural_frequencies_in_air();
-          std::printf(", %zu degrees of freedom, exchange every %u DEM steps\nnatural frequencies [Hz]%s:",
-                      s->cost().dofs, simulation.loop->steps_per_exchange(), in_air == in_water ? "" : " in water");
+          const structure::StructureCost cost = s->cost();
+          if (s->mode() == structure::StructureMode::modal)
+            std::printf(", %zu degrees of freedom, %zu modes kept", cost.fe_dofs, cost.dofs);
+          else
+            std::printf(", %zu degrees of freedom", cost.fe_dofs);
+          std::printf(", exchange every %u DEM steps\nnatural frequencies [Hz]%s:", simulation.loop->steps_per_exchange(),
+                      in_air == in_water ? "" : " in water");
           for (const double f : in_water)
             std::printf(" %.4g", f);
           if (in_air != in_water)
@@ -56,8 +63,37 @@ namespace floe::cases
               for (const double f : in_air)
                 std::printf(" %.4g", f);
             }
+          std::printf("\ndamping ratios of these modes [-] (%s):",
+                      p.modal_damping_ratios.empty() ? "Rayleigh's, a M + b K" : "Structure/modal damping ratios");
+          for (const double zeta : s->damping_ratios())
+            std::printf(" %.3g", zeta);
         }
       std::printf("\n");
+    }
+
+    /// How many of the structure's natural frequencies are converged: each against the same mode
+    /// of the structure meshed twice as finely (twice the cells around, half the cell length),
+    /// in order, up to the first that differs by more than this [-].
+    constexpr double mode_convergence_tolerance = 0.02;
+
+    void
+    print_mode_convergence(const structure::StructureParameters &p, const std::vector<double> &frequencies)
+    {
+      structure::StructureParameters finer = p;
+      finer.cells_around *= 2;
+      finer.cell_length /= 2.0;
+      const std::vector<double> fine = structure::Structure::make(finer)->natural_frequencies();
+      std::size_t converged = 0;
+      while (converged < std::min(frequencies.size(), fine.size()) &&
+             std::abs(frequencies[converged] / fine[converged] - 1.0) <= mode_convergence_tolerance)
+        ++converged;
+      std::printf("modes converged to %.0f %%: %zu of %zu (against the mesh twice as fine, %u cells around and %.3g m "
+                  "long: ",
+                  100.0 * mode_convergence_tolerance, converged, frequencies.size(), finer.cells_around,
+                  finer.cell_length);
+      for (std::size_t k = 0; k < fine.size(); ++k)
+        std::printf("%s%.4g", k ? " " : "", fine[k]);
+      std::printf(" Hz)\n");
     }
 
     /// How the sheet is held: its back (pusher strip or inflow boundary) and its sides.
@@ -113,7 +149,7 @@ namespace floe::cases
   } // namespace
 
   void
-  print_plan(const Scene &scene, const Simulation &simulation)
+  print_plan(const Scene &scene, const Simulation &simulation, const bool converge_modes)
   {
     const dem::System         &system = *simulation.system;
     const dem::TimeStepLimits &l      = system.time_step_limits();
@@ -124,7 +160,11 @@ namespace floe::cases
                 simulation.wall().triangles().size());
     std::printf("%s\n", l.describe(system.time_step()).c_str());
     print_ice_boundaries(scene, simulation);
-    print_structure(simulation);
+    print_structure(simulation, scene.structure.model);
+    if (converge_modes && simulation.loop->flexible())
+      print_mode_convergence(scene.structure.model, simulation.structure->natural_frequencies());
+    else if (converge_modes)
+      std::printf("modes: none, the structure is rigid (Structure/mode)\n");
     print_analysis(scene);
     const double speed = measured_speed(system);
     std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB; about %.0f s for the ice "

@@ -39,9 +39,9 @@ namespace floe::cases
   {}
 
   void
-  Run::print_plan() const
+  Run::print_plan(const bool converge_modes) const
   {
-    cases::print_plan(scene_, simulation_);
+    cases::print_plan(scene_, simulation_, converge_modes);
   }
 
   int

@@ -38,8 +38,9 @@ namespace floe::cases
     Run(const Run &) = delete;
     Run &operator=(const Run &) = delete;
 
-    /// What the run will be (`floe check`).
-    void print_plan() const;
+    /// What the run will be (`floe check`, and the start of `floe run`); @p converge_modes: also
+    /// how many natural frequencies a mesh twice as fine confirms (`floe check`).
+    void print_plan(bool converge_modes = false) const;
 
     /// Runs to the end time; returns the exit status: 0 done, 3 unstable, 128 + the signal
     /// when interrupted.

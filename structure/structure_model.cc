@@ -161,6 +161,15 @@ namespace floe::structure
         model.write_modes(file, modes.shapes, modes.frequencies_hz());
       }
 
+      /// zeta_i = a / (2 omega_i) + b omega_i / 2 from the Rayleigh coefficients.
+      std::vector<double> rayleigh_ratios(const std::vector<double> &omega) const
+      {
+        std::vector<double> zeta;
+        for (const double w : omega)
+          zeta.push_back(0.5 * mass_damping / w + 0.5 * stiffness_damping * w);
+        return zeta;
+      }
+
       ElasticModel         model;
       Modes                modes;
       std::vector<double>  frequencies_in_air; ///< [Hz]
@@ -213,6 +222,7 @@ namespace floe::structure
       }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
       std::vector<double> natural_frequencies_in_air() const override { return fe_.frequencies_in_air; }
+      std::vector<double> damping_ratios() const override { return fe_.rayleigh_ratios(fe_.modes.omega); }
       bool write_modes(const std::string &file) const override
       {
         fe_.write_modes(file);
@@ -220,7 +230,7 @@ namespace floe::structure
       }
       StructureCost cost() const override
       {
-        return {fe_.model.n_dofs(), fe_.model.assembly_seconds(),
+        return {fe_.model.n_dofs(), fe_.model.n_dofs(), fe_.model.assembly_seconds(),
                 integrator_ ? integrator_->factorization_seconds() : 0.0, fe_.mode_seconds, step_seconds_, n_steps_};
       }
       bool write_vtu(const std::string &file) const override
@@ -260,7 +270,8 @@ namespace floe::structure
         : Structure(StructureMode::modal, p)
         , fe_(geometry_->triangulation, geometry_->mapping, geometry_->surface, p)
         , omega_(kept(fe_.modes.omega, p.n_modes))
-        , integrator_(omega_, damping_ratios(omega_), 0.0)
+        , given_ratios_(p.modal_damping_ratios)
+        , integrator_(omega_, ratios_for(omega_), 0.0)
         , modal_force_(omega_.size())
       {
         shapes_at_surface_.resize(omega_.size());
@@ -271,7 +282,7 @@ namespace floe::structure
       void set_time_step(const double dt) override
       {
         Structure::set_time_step(dt);
-        integrator_ = ModalIntegrator(omega_, damping_ratios(omega_), dt);
+        integrator_ = ModalIntegrator(omega_, ratios_for(omega_), dt);
       }
 
       void advance(const std::vector<Eigen::Vector3d> &vertex_loads) override
@@ -313,6 +324,7 @@ namespace floe::structure
       }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
       std::vector<double> natural_frequencies_in_air() const override { return fe_.frequencies_in_air; }
+      std::vector<double> damping_ratios() const override { return ratios_for(omega_); }
       bool write_modes(const std::string &file) const override
       {
         fe_.write_modes(file);
@@ -320,7 +332,8 @@ namespace floe::structure
       }
       StructureCost cost() const override
       {
-        return {integrator_.n_modes(), fe_.model.assembly_seconds(), 0.0, fe_.mode_seconds, step_seconds_, n_steps_};
+        return {integrator_.n_modes(), fe_.model.n_dofs(), fe_.model.assembly_seconds(), 0.0, fe_.mode_seconds,
+                step_seconds_, n_steps_};
       }
       bool write_vtu(const std::string &file) const override
       {
@@ -358,17 +371,20 @@ namespace floe::structure
       {
         return {omega.begin(), omega.begin() + std::min<std::size_t>(n, omega.size())};
       }
-      /// zeta_i = a / (2 omega_i) + b omega_i / 2 from the Rayleigh coefficients.
-      std::vector<double> damping_ratios(const std::vector<double> &omega) const
+      /// The scene's ratio per mode (the last one repeated), or Rayleigh's where it gives none.
+      std::vector<double> ratios_for(const std::vector<double> &omega) const
       {
+        if (given_ratios_.empty())
+          return fe_.rayleigh_ratios(omega);
         std::vector<double> zeta;
-        for (const double w : omega)
-          zeta.push_back(0.5 * fe_.mass_damping / w + 0.5 * fe_.stiffness_damping * w);
+        for (std::size_t i = 0; i < omega.size(); ++i)
+          zeta.push_back(given_ratios_[std::min(i, given_ratios_.size() - 1)]);
         return zeta;
       }
 
       FiniteElementStructure                    fe_;
       std::vector<double>                       omega_; ///< of the modes kept [rad/s]
+      std::vector<double>                       given_ratios_; ///< Structure/modal damping ratios
       ModalIntegrator                           integrator_;
       std::vector<double>                       modal_force_;
       std::vector<std::vector<Eigen::Vector3d>> shapes_at_surface_; ///< [mode][vertex]

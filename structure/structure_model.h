@@ -29,7 +29,8 @@ namespace floe::structure
   /// Set-up and running costs [s] and size.
   struct StructureCost
   {
-    std::size_t   dofs = 0;
+    std::size_t   dofs    = 0; ///< of the time integration: the FE model's, or the modes kept (modal)
+    std::size_t   fe_dofs = 0; ///< of the finite-element model
     double        assembly = 0.0, factorization = 0.0, modes = 0.0, steps = 0.0;
     unsigned long n_steps = 0;
   };
@@ -72,6 +73,9 @@ namespace floe::structure
     virtual std::vector<double> natural_frequencies() const { return {}; }
     /// [Hz], the same modes without the water's added mass.
     virtual std::vector<double> natural_frequencies_in_air() const { return {}; }
+    /// zeta [-] of each mode the structure keeps: Rayleigh's at the natural frequencies (elastic),
+    /// or the modal model's own.
+    virtual std::vector<double> damping_ratios() const { return {}; }
     virtual StructureCost       cost() const { return {}; }
     /// Writes the deformed structure with its stress (.vtu); false where there is nothing to
     /// write beyond the surface (rigid).

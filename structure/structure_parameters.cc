@@ -119,6 +119,12 @@ namespace floe::structure
     check_parameter(section + "/damping frequency 1", damping.frequency_1, "Hz", ValidRange::non_negative());
     check_parameter(section + "/damping frequency 2", damping.frequency_2, "Hz", ValidRange::non_negative());
     check_parameter(section + "/hht alpha", integration.hht_alpha, "", ValidRange::closed(0.0, 1.0 / 3.0));
+    for (const double zeta : modal_damping_ratios)
+      check_parameter(section + "/modal damping ratios", zeta, "", ValidRange::closed_open(0.0, 1.0));
+    if (!modal_damping_ratios.empty() && mode != StructureMode::modal)
+      throw ParameterError("parameter '" + section + "/modal damping ratios' is set, but '" + section + "/mode' = " +
+                           to_string(mode) + ": the elastic model takes Rayleigh damping ('" + section +
+                           "/damping ratio 1' and '2')");
     check_parameter(section + "/modes", n_modes, "", ValidRange::closed(1, 200));
   }
 } // namespace floe::structure

@@ -6,6 +6,7 @@
 #include "structure/cone_geometry.h"
 
 #include <string>
+#include <vector>
 
 namespace floe::structure
 {
@@ -84,6 +85,9 @@ namespace floe::structure
     double          top_mass             = 0.0; ///< lumped on the top face [kg]
     SurroundingWater water;
     RayleighDamping damping;
+    /// The modal model's zeta per mode [-], in [0, 1) (fewer than the modes: the last repeats);
+    /// empty: Rayleigh's at each mode's frequency.
+    std::vector<double> modal_damping_ratios;
     TimeIntegration integration;
     unsigned int    n_modes = 6; ///< natural modes computed (and kept by the modal model)
 

@@ -79,6 +79,8 @@ namespace floe::cases
     return {{"mode", structure::to_string(s->mode())},
             {"fe_cells", s->n_fe_cells()},
             {"dofs", cost.dofs},
+            {"fe_dofs", cost.fe_dofs},
+            {"damping_ratios", s->damping_ratios()},
             {"steps_per_exchange", simulation_.loop->steps_per_exchange()},
             {"assembly_s", cost.assembly},
             {"factorization_s", cost.factorization},

@@ -68,6 +68,9 @@ namespace floe::cases
                         "[Hz]; 0: the first natural frequency");
       prm.declare_entry("damping frequency 2", default_text(d.damping.frequency_2), Double(0),
                         "[Hz]; 0: the second natural frequency");
+      prm.declare_entry("modal damping ratios", "", dealii::Patterns::List(Double(0, 1), 0, 200),
+                        "mode = modal: zeta of each mode, e.g. 0.02, 0.01 (fewer than the modes: the last "
+                        "repeats); empty: the Rayleigh damping's at each mode [-]");
       prm.declare_entry("hht alpha", default_text(d.integration.hht_alpha), Double(0, 1.0 / 3.0),
                         "0: Newmark average acceleration; up to 1/3: HHT numerical damping");
       prm.declare_entry("modes", std::to_string(d.n_modes), Integer(1, 200),
@@ -102,6 +105,8 @@ namespace floe::cases
       m.damping.frequency_1         = prm.get_double("damping frequency 1");
       m.damping.frequency_2         = prm.get_double("damping frequency 2");
       m.integration.hht_alpha       = prm.get_double("hht alpha");
+      for (const std::string &zeta : dealii::Utilities::split_string_list(prm.get("modal damping ratios")))
+        m.modal_damping_ratios.push_back(std::stod(zeta));
       m.n_modes                     = prm.get_integer("modes");
     }
   } // namespace

@@ -180,4 +180,8 @@ TEST(CommandLine, HelpVersionAndParametersNeedNoSceneAndAStrayArgumentIsNamed)
       EXPECT_NE(std::string(e.what()).find("unexpected argument 'extra'"), std::string::npos) << e.what();
     }
   EXPECT_THROW(command_line({"run"}), dem::InputError);
+  // The modes' convergence is a check's option, not a run's.
+  EXPECT_TRUE(command_line({"check", "scene.prm", "--modes"}).converge_modes);
+  EXPECT_FALSE(command_line({"check", "scene.prm"}).converge_modes);
+  EXPECT_THROW(command_line({"run", "scene.prm", "--modes"}), dem::InputError);
 }

@@ -6,6 +6,7 @@
 #include "structure/modal.h"
 #include "structure/newmark.h"
 #include "structure/structure_model.h"
+#include "structure/parameter_error.h"
 #include "tube.h"
 
 #include <deal.II/base/function.h>
@@ -271,4 +272,24 @@ TEST(Modes, ClampedSolidRodBendsAtTheClosedFormFrequency)
                                                  (steel.density * M_PI * r * r * std::pow(2.0, 4)));
   std::printf("solid rod: f1 = %.4f Hz, Euler-Bernoulli %.4f Hz (%+.2f %%)\n", f, closed_form, 100.0 * (f / closed_form - 1.0));
   EXPECT_NEAR(f, closed_form, 0.01 * closed_form);
+}
+
+TEST(ModalModel, TakesTheScenesDampingRatioPerModeAndElasticRefusesThem)
+{
+  // Rayleigh's zeta(omega) = a / (2 omega) + b omega / 2 by default; a ratio per mode, the last
+  // repeated, where the scene gives them.
+  StructureParameters p;
+  p.mode    = StructureMode::modal;
+  p.n_modes = 3;
+  const std::unique_ptr<Structure> rayleigh = Structure::make(p);
+  const std::vector<double> f = rayleigh->natural_frequencies(), zeta_rayleigh = rayleigh->damping_ratios();
+  ASSERT_EQ(zeta_rayleigh.size(), 3u);
+  EXPECT_NEAR(zeta_rayleigh[0], p.damping.ratio_1, 1e-9); // fitted at the first frequency
+  p.modal_damping_ratios = {0.01, 0.03};
+  EXPECT_EQ(Structure::make(p)->damping_ratios(), (std::vector<double>{0.01, 0.03, 0.03}));
+  p.mode = StructureMode::elastic;
+  EXPECT_THROW(p.check(), ParameterError);
+  p.mode                 = StructureMode::modal;
+  p.modal_damping_ratios = {1.0};
+  EXPECT_THROW(p.check(), ParameterError);
 }
