@@ -87,8 +87,8 @@ namespace floe::cases
       while (converged < std::min(frequencies.size(), fine.size()) &&
              std::abs(frequencies[converged] / fine[converged] - 1.0) <= mode_convergence_tolerance)
         ++converged;
-      std::printf("modes converged to %.0f %%: %zu of %zu (against the mesh twice as fine, %u cells around and %.3g m "
-                  "long: ",
+      std::printf("modes converged to %.0f %%: the first %zu of %zu agree, in order, with the mesh twice as fine round "
+                  "the axis and along it (%u cells around, %.3g m long: ",
                   100.0 * mode_convergence_tolerance, converged, frequencies.size(), finer.cells_around,
                   finer.cell_length);
       for (std::size_t k = 0; k < fine.size(); ++k)

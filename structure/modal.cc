@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <stdexcept>
 
 namespace floe::structure
@@ -25,7 +26,8 @@ namespace floe::structure
   }
 
   Modes
-  compute_modes(const ElasticModel &model, const unsigned int n_modes, const ModeMass mass)
+  compute_modes(const ElasticModel &model, const unsigned int n_modes, const ModeMass mass,
+                const SparseCholesky *stiffness_inverse)
   {
     TrilinosWrappers::SparseMatrix dry_mass;
     if (mass == ModeMass::in_air && model.has_added_mass())
@@ -38,7 +40,10 @@ namespace floe::structure
       throw ParameterError("parameter 'Structure/modes' = " + std::to_string(n_modes) +
                            " needs a finer mesh (the model has " + std::to_string(model.n_dofs()) +
                            " degrees of freedom)");
-    const SparseCholesky inverse(model.stiffness_matrix()); // shift-invert about 0
+    std::optional<SparseCholesky> own_inverse;
+    if (!stiffness_inverse)
+      stiffness_inverse = &own_inverse.emplace(model.stiffness_matrix());
+    const SparseCholesky &inverse = *stiffness_inverse; // shift-invert about 0
     SolverControl control(10000, 1e-10);
     const unsigned int n_arnoldi = std::min<unsigned int>(std::max(2 * n_modes + 2, 20u), model.n_dofs() - 1);
     ArpackSolver solver(control, ArpackSolver::AdditionalData(n_arnoldi, ArpackSolver::largest_magnitude, true));

@@ -31,8 +31,12 @@ namespace floe::structure
     in_air
   };
 
+  class SparseCholesky;
+
   /// The @p n_modes lowest modes of a clamped or sprung model (K must be positive definite).
-  Modes compute_modes(const ElasticModel &model, unsigned int n_modes, ModeMass mass = ModeMass::in_water);
+  /// @p stiffness_inverse: K's factorization where the caller has one (else it is made here).
+  Modes compute_modes(const ElasticModel &model, unsigned int n_modes, ModeMass mass = ModeMass::in_water,
+                      const SparseCholesky *stiffness_inverse = nullptr);
 
   /// The reduced model: modal coordinates q and q' advanced exactly under a load constant over
   /// each step of length dt.

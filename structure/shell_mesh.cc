@@ -25,8 +25,9 @@ namespace floe::structure
     /// The inner surface: the outer one moved inwards by the thickness normal to each segment.
     /// Where two segments meet at a corner the point is mitred (the bisector scaled by 1 / cos of
     /// half the corner); elsewhere (the ends, and points between segments in line, such as the
-    /// waterline) it moves horizontally onto the offset line, so that each station of the mesh
-    /// lies at one height and the waterline is a mesh line inside as well as outside.
+    /// waterline) it moves horizontally onto the offset line, so that those inner points lie at
+    /// their outer points' heights and the waterline is a mesh line inside as well as outside
+    /// (segments flatter than about 15 degrees keep the normal move, which stays short).
     std::vector<Point<2>>
     inner_profile(const ShellDescription &shell)
     {
@@ -38,8 +39,9 @@ namespace floe::structure
           const Point<2> n1 = segment_normal(p[k == 0 ? 0 : k - 1], p[k == 0 ? 1 : k]);
           const Point<2> n2 = k + 1 < n ? segment_normal(p[k], p[k + 1]) : n1;
           constexpr double in_line = 1.0 - 1e-12; // cosine between the segments' normals
-          const Point<2>   m = n1 * n2 < in_line || n1[0] <= 0.0 ? Point<2>((n1 + n2) / (1.0 + n1 * n2))
-                                                                 : Point<2>(1.0 / n1[0], 0.0);
+          constexpr double steep   = 0.25;          // least horizontal part of the normal moved along
+          const Point<2>   m = n1 * n2 < in_line || n1[0] < steep ? Point<2>((n1 + n2) / (1.0 + n1 * n2))
+                                                                  : Point<2>(1.0 / n1[0], 0.0);
           inner[k] = Point<2>(p[k] - shell.thickness * m);
         }
       return inner;

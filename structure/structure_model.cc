@@ -1,5 +1,7 @@
 #include "structure/structure_model.h"
 
+#include "structure/sparse_cholesky.h"
+
 #include "structure/parameter_error.h"
 
 #include "structure/elastic_model.h"
@@ -116,10 +118,12 @@ namespace floe::structure
         : model(triangulation, mapping, p.fe_degree, p.material, supports(p))
       {
         Timer timer;
-        modes        = compute_modes(model, std::max(2u, p.n_modes));
-        frequencies_in_air = model.has_added_mass()
-                               ? compute_modes(model, std::max(2u, p.n_modes), ModeMass::in_air).frequencies_hz()
-                               : modes.frequencies_hz();
+        const SparseCholesky stiffness_inverse(model.stiffness_matrix());
+        modes = compute_modes(model, std::max(2u, p.n_modes), ModeMass::in_water, &stiffness_inverse);
+        frequencies_in_air =
+          model.has_added_mass()
+            ? compute_modes(model, std::max(2u, p.n_modes), ModeMass::in_air, &stiffness_inverse).frequencies_hz()
+            : modes.frequencies_hz();
         mode_seconds = timer.wall_time();
         // The first two distinct frequencies: an axisymmetric structure's modes come in pairs.
         const std::vector<double> f = modes.frequencies_hz();

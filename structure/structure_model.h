@@ -71,7 +71,8 @@ namespace floe::structure
     virtual StructureEnergy     energy() const { return {}; }
     /// [Hz], of the structure as it runs: in water, with the added mass, where the scene has water.
     virtual std::vector<double> natural_frequencies() const { return {}; }
-    /// [Hz], the same modes without the water's added mass.
+    /// [Hz], the lowest modes without the water's added mass (solved on their own: the k-th
+    /// need not be the same mode as the k-th in water).
     virtual std::vector<double> natural_frequencies_in_air() const { return {}; }
     /// zeta [-] of each mode the structure keeps: Rayleigh's at the natural frequencies (elastic),
     /// or the modal model's own.

@@ -86,8 +86,17 @@ namespace floe::structure
     cone.check();
     const double neck_radius = 0.5 * cone.neck_diameter();
     if (!solid)
-      check_parameter(section + "/wall thickness", wall_thickness,
-                      "m (thinner than the shaft's radius)", ValidRange::open(0.0, neck_radius));
+      {
+        check_parameter(section + "/wall thickness", wall_thickness,
+                        "m (thinner than the shaft's radius)", ValidRange::open(0.0, neck_radius));
+        // The wall's inside turns at the neck's mitre, t (1 - sin a) / cos a above the outer
+        // corner: it must stay below the waterline, or the cells between them turn inside out.
+        const double angle = cone.cone_angle_degrees * M_PI / 180.0;
+        const double mitre = wall_thickness * (1.0 - std::sin(angle)) / std::cos(angle);
+        check_parameter(section + "/neck depth", cone.neck_depth,
+                        "m (below the inside's mitre at the neck, (wall thickness) (1 - sin a) / cos a)",
+                        ValidRange::open(mitre, HUGE_VAL));
+      }
     check_parameter(section + "/cells around", cells_around, "", ValidRange::closed(6, 4096));
     if (solid && cells_around % 4 != 0)
       throw ParameterError("parameter '" + section + "/cells around' = " + std::to_string(cells_around) +
@@ -123,8 +132,10 @@ namespace floe::structure
       check_parameter(section + "/modal damping ratios", zeta, "", ValidRange::closed_open(0.0, 1.0));
     if (!modal_damping_ratios.empty() && mode != StructureMode::modal)
       throw ParameterError("parameter '" + section + "/modal damping ratios' is set, but '" + section + "/mode' = " +
-                           to_string(mode) + ": the elastic model takes Rayleigh damping ('" + section +
-                           "/damping ratio 1' and '2')");
+                           to_string(mode) + (mode == StructureMode::elastic
+                                                ? ": the elastic model takes Rayleigh damping ('" + section +
+                                                    "/damping ratio 1' and '2')"
+                                                : ": a rigid structure has no modes"));
     check_parameter(section + "/modes", n_modes, "", ValidRange::closed(1, 200));
   }
 } // namespace floe::structure

@@ -56,8 +56,10 @@ namespace floe::structure
   /// The water round the structure's submerged part, below the waterline z = 0, as added mass
   /// (strip theory): per unit height C_a rho_w pi r^2 outside and, with the wall's inside flooded,
   /// rho_w pi r_i^2 inside, on the horizontal motion only (the water does not follow the wall
-  /// along its axis). C_a = 1 is a circular cylinder in potential flow; the shell's ovalling
-  /// modes, whose true added mass per area falls as 1/n, get somewhat too much.
+  /// along its axis). C_a = 1 is a circular cylinder in potential flow, exact for the beam
+  /// modes. The mass acts on horizontal motion in any direction, so torsion, which carries no
+  /// water in potential flow, gets rho_w pi r^4 per unit height of polar inertia, and an ovalling
+  /// mode of n waves round the axis rho_w r (1 + 1/n^2) / 2 per area for the true rho_w r / n.
   struct SurroundingWater
   {
     double density                = 0.0;   ///< rho_w [kg/m^3]; 0: in air (the scene sets Water/density)

@@ -59,7 +59,7 @@ namespace floe::cases
                         "unit height (1: a circular cylinder; 0: none; no water without Water/enabled) [-]");
       prm.declare_entry("flooded", d.water.flooded ? "true" : "false", Bool(),
                         "the wall's inside filled with water up to the waterline, moving with it (rho_w pi r_i^2 per "
-                        "unit height)");
+                        "unit height; with Water/enabled)");
       prm.declare_entry("damping ratio 1", default_text(d.damping.ratio_1), Double(0, 1),
                         "Rayleigh: zeta at frequency 1 [-]");
       prm.declare_entry("damping ratio 2", default_text(d.damping.ratio_2), Double(0, 1),

@@ -141,6 +141,17 @@ TEST(SceneParameters, APrescribedMotionIsForTheRigidModeOnly)
   EXPECT_THROW(cases::Scene::read("", elastic_moving, prm), dem::InputError);
 }
 
+TEST(SceneParameters, TheStructureIsInTheScenesWaterOrInAir)
+{
+  // The added mass's water is Water/density, and none in a dry scene.
+  EXPECT_EQ(read().structure.model.water.density, read().water.model.density);
+  EXPECT_EQ(read({"Water/density=1025"}).structure.model.water.density, 1025.0);
+  EXPECT_EQ(read({"Water/enabled=false"}).structure.model.water.density, 0.0);
+  const cases::Scene flooded = read({"Structure/added mass coefficient=0.8", "Structure/flooded=true"});
+  EXPECT_EQ(flooded.structure.model.water.added_mass_coefficient, 0.8);
+  EXPECT_TRUE(flooded.structure.model.water.flooded);
+}
+
 TEST(IceSheet, NearestSphereStandsTheGapOffTheConeAtRestAndFloatsAtItsDraft)
 {
   const cases::Scene scene = read({"Ice/width=0.3", "Ice/length=0.2", "Ice/initial gap=0.004"});

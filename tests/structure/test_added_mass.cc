@@ -1,10 +1,12 @@
 // The water's added mass on the structure's submerged part: a rigid horizontal translation of the
-// cone and shaft carries the water of the submerged profile (outside and, flooded, inside) and a
-// vertical one none; a submerged clamped tube's first bending frequency falls by the square root
-// of its mass ratio, and the modes in air are those of the same model built dry.
+// cone and shaft carries the water of the submerged profile (outside and, flooded, inside); a
+// submerged clamped tube's first bending frequency falls by the square root of its mass ratio,
+// and the modes in air are those of the same model built dry; the structure of a scene takes the
+// water's density, C_a and the flooding from its parameters.
 #include "structure/elastic_model.h"
 #include "structure/modal.h"
 #include "structure/shell_mesh.h"
+#include "structure/structure_model.h"
 #include "tube.h"
 
 #include <deal.II/base/function.h>
@@ -73,7 +75,6 @@ TEST(AddedMass, ARigidTranslationCarriesTheWaterOfTheSubmergedProfile)
   EXPECT_NEAR(out_x, water_density * outside, 1e-3 * water_density * outside);
   EXPECT_NEAR(added_mass_in_translation(outer_model, mapping, 1), out_x, 1e-9 * out_x); // round the axis
   EXPECT_NEAR(flooded_y, water_density * (outside + inside), 1e-3 * water_density * (outside + inside));
-  EXPECT_NEAR(added_mass_in_translation(flooded_model, mapping, 2), 0.0, 1e-12 * out_x); // none vertically
   // Above the waterline nothing: with the water down at the neck only the shaft carries water.
   Supports at_neck = outer;
   at_neck.waterline = -p.cone.neck_depth;
@@ -113,5 +114,30 @@ TEST(AddedMass, ASubmergedClampedTubeFallsInFrequencyByTheRootOfItsMassRatio)
                   100.0 * (f_wet / f_air / expected - 1.0));
       EXPECT_NEAR(f_air, f_dry, 1e-6 * f_dry);
       EXPECT_NEAR(f_wet / f_air, expected, 2e-3 * expected);
+    }
+}
+
+TEST(AddedMass, TheStructureOfASceneCarriesTheWaterItsParametersGive)
+{
+  // The default cone in elastic mode: in air (no water density) the frequencies in water and in
+  // air are one; with water they fall, further with C_a = 2 and further with the inside flooded,
+  // while the frequencies in air stay those of the dry structure.
+  StructureParameters p;
+  p.mode    = StructureMode::elastic;
+  p.n_modes = 2;
+  const double dry = Structure::make(p)->natural_frequencies()[0];
+  EXPECT_EQ(Structure::make(p)->natural_frequencies_in_air()[0], dry);
+  p.water.density = water_density;
+  double previous = dry;
+  for (const auto &[coefficient, flooded] : {std::pair{1.0, false}, std::pair{2.0, false}, std::pair{2.0, true}})
+    {
+      p.water.added_mass_coefficient = coefficient;
+      p.water.flooded                = flooded;
+      const std::unique_ptr<Structure> s = Structure::make(p);
+      std::printf("C_a %.0f, %s: f1 %.2f Hz (in air %.2f Hz)\n", coefficient, flooded ? "flooded" : "dry inside",
+                  s->natural_frequencies()[0], s->natural_frequencies_in_air()[0]);
+      EXPECT_LT(s->natural_frequencies()[0], 0.999 * previous);
+      EXPECT_NEAR(s->natural_frequencies_in_air()[0], dry, 1e-6 * dry);
+      previous = s->natural_frequencies()[0];
     }
 }

@@ -142,6 +142,9 @@ TEST(StructureParameters, ImpossibleGeometryIsRefusedByName)
   p.cells_around = 6;
   p.wall_thickness = 0.001; // 100 mm wide cells on a 1 mm wall
   EXPECT_NE(message(p).find("cells around"), std::string::npos);
+  p = study_cone();
+  p.cone.neck_depth = 0.002; // the inside's mitre at the neck (3 mm up for a 10 mm wall) above the water
+  EXPECT_NE(message(p).find("'Structure/neck depth' = 0.002"), std::string::npos) << message(p);
 }
 
 TEST(ShellMesh, SolidConeFillsTheSolidOfRevolution)
