@@ -72,6 +72,9 @@ namespace floe::cases
               c.converge_modes = true;
               continue;
             }
+          if (option == "--modes" || option == "--grid")
+            throw dem::InputError("option '" + option + "' is for floe " + (option == "--modes" ? "check" : "sweep") +
+                                  ", not floe " + c.command + "; " + usage);
           if (!takes_value(option, c))
             throw dem::InputError((option.rfind('-', 0) == 0 ? "unknown option '" + option + "'"
                                                              : "unexpected argument '" + option + "' (one scene at a time)") +

@@ -183,5 +183,14 @@ TEST(CommandLine, HelpVersionAndParametersNeedNoSceneAndAStrayArgumentIsNamed)
   // The modes' convergence is a check's option, not a run's.
   EXPECT_TRUE(command_line({"check", "scene.prm", "--modes"}).converge_modes);
   EXPECT_FALSE(command_line({"check", "scene.prm"}).converge_modes);
-  EXPECT_THROW(command_line({"run", "scene.prm", "--modes"}), dem::InputError);
+  try
+    {
+      command_line({"run", "scene.prm", "--modes"});
+      FAIL() << "floe run took --modes";
+    }
+  catch (const dem::InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("option '--modes' is for floe check, not floe run"), std::string::npos)
+        << e.what();
+    }
 }
