@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 
 using namespace floe::structure;
@@ -292,4 +293,50 @@ TEST(ModalModel, TakesTheScenesDampingRatioPerModeAndElasticRefusesThem)
   p.mode                 = StructureMode::modal;
   p.modal_damping_ratios = {1.0};
   EXPECT_THROW(p.check(), ParameterError);
+}
+
+TEST(ModalIntegrator, ASawToothLoadGivesTheSteadyStateAmplitudeOfItsFourierSeries)
+{
+  // One mode, q'' + 2 zeta w q' + w^2 q = F(t), under the saw-tooth F = F0 (t mod T) / T of an ice
+  // load that builds and breaks. Its steady state is the Fourier series
+  //   q = F0 / (2 w^2) + sum_k c_k e^(i k W t) / (w^2 - k^2 W^2 + 2 i zeta w k W),  c_k = i F0 / (2 pi k),
+  // whose peak-to-peak the integrator must reach below, at and above resonance (W / w = 0.5, 1, 2).
+  const double w = 2.0 * M_PI * 1.0, zeta = 0.02, f0 = 10.0;
+  for (const double ratio : {0.5, 1.0, 2.0})
+    {
+      const double W = ratio * w, period = 2.0 * M_PI / W;
+      const auto series = [&](const double t) {
+        std::complex<double> q = f0 / (2.0 * w * w);
+        for (int k = -4000; k <= 4000; ++k)
+          if (k != 0)
+            q += std::complex<double>(0.0, f0 / (2.0 * M_PI * k)) * std::exp(std::complex<double>(0.0, k * W * t)) /
+                 std::complex<double>(w * w - k * k * W * W, 2.0 * zeta * w * k * W);
+        return q.real();
+      };
+      const unsigned int steps_per_period = 4000;
+      const double       dt               = period / steps_per_period;
+      ModalIntegrator    oscillator({w}, {zeta}, dt);
+      // 12 decay times 1 / (zeta w) bring the start's transient below 1e-5 of the response.
+      const unsigned int periods = static_cast<unsigned int>(std::ceil(12.0 / (zeta * w) / period));
+      double lowest = HUGE_VAL, highest = -HUGE_VAL, series_lowest = HUGE_VAL, series_highest = -HUGE_VAL;
+      for (unsigned int n = 0; n < periods * steps_per_period; ++n)
+        {
+          const double phase = std::fmod((n + 0.5) * dt, period); // the load at the step's middle
+          oscillator.advance({f0 * phase / period});
+          if (n >= (periods - 1) * steps_per_period)
+            {
+              lowest = std::min(lowest, oscillator.coordinates()[0]);
+              highest = std::max(highest, oscillator.coordinates()[0]);
+            }
+        }
+      for (unsigned int j = 0; j < 400; ++j)
+        {
+          const double q = series((j + 0.5) * period / 400.0);
+          series_lowest = std::min(series_lowest, q), series_highest = std::max(series_highest, q);
+        }
+      const double amplitude = highest - lowest, expected = series_highest - series_lowest;
+      std::printf("W / w = %.1f: peak-to-peak %.6f, Fourier series %.6f (%+.3f %%)\n", ratio, amplitude, expected,
+                  100.0 * (amplitude / expected - 1.0));
+      EXPECT_NEAR(amplitude, expected, 1e-3 * expected);
+    }
 }
