@@ -6,6 +6,7 @@
 #include "cases/monitors/load_analysis.h"
 #include "cases/monitors/penetration_check.h"
 #include "cases/monitors/progress.h"
+#include "cases/monitors/response_analysis.h"
 #include "cases/monitors/response_series.h"
 #include "cases/monitors/run_summary.h"
 #include "cases/monitors/vtk_frames.h"
@@ -106,13 +107,19 @@ namespace floe::cases
     const structure::ConeGeometry &cone  = scene_.structure.model.cone;
     monitors_.push_back(std::make_unique<RunSummary>(simulation_, clock_, options_.scene_file));
     monitors_.push_back(std::make_unique<ForceSeries>(simulation_, cone, folder, run.force_interval));
-    monitors_.push_back(std::make_unique<LoadAnalysis>(simulation_, scene_.analysis, cone, scene_.ice.drift(),
-                                                       scene_.structure.interaction.friction, folder));
+    auto load = std::make_unique<LoadAnalysis>(simulation_, scene_.analysis, cone, scene_.ice.drift(),
+                                               scene_.structure.interaction.friction, folder);
+    const LoadAnalysis &load_analysis = *load;
+    monitors_.push_back(std::move(load));
     monitors_.push_back(std::make_unique<CrackSeries>(simulation_, folder, run.force_interval, run.frame_interval));
     if (simulation_.structure)
       monitors_.push_back(std::make_unique<PenetrationCheck>(simulation_, cone, run.force_interval));
     if (simulation_.flexible_structure())
-      monitors_.push_back(std::make_unique<ResponseSeries>(simulation_, cone, folder, run.force_interval));
+      {
+        monitors_.push_back(std::make_unique<ResponseSeries>(simulation_, cone, folder, run.force_interval));
+        monitors_.push_back(
+          std::make_unique<ResponseAnalysis>(simulation_, load_analysis, cone, scene_.ice.drift().speed, folder));
+      }
     monitors_.push_back(std::make_unique<VtkFrames>(simulation_, folder, run.frame_interval));
     std::vector<Monitor *> archived;
     for (const auto &m : monitors_)

@@ -17,19 +17,6 @@ namespace floe::cases
   {
     const char *const component_names[] = {"Fx", "Fy", "Fz"};
 
-    ordered_json
-    to_json(const Estimate &e)
-    {
-      return {{"value", e.value}, {"uncertainty", e.uncertainty}};
-    }
-
-    ordered_json
-    to_json(const analysis::SeriesStatistics &s)
-    {
-      return {{"max", to_json(s.max)},   {"min", to_json(s.min)},         {"mean", to_json(s.mean)},
-              {"std", to_json(s.standard_deviation)}, {"steps", s.n_steps}, {"batches", s.n_batches}};
-    }
-
     /// ISO 19906's ratio of horizontal to vertical load on a cone of @p angle_degrees from the
     /// horizontal with ice friction @p mu: xi = tan(a + atan mu).
     double
@@ -45,22 +32,34 @@ namespace floe::cases
       const double r = a.value / b.value;
       return {r, std::abs(r) * std::hypot(a.uncertainty / a.value, b.uncertainty / b.value)};
     }
-
-    /// A CSV file of @p header and the rows of @p columns (equal lengths).
-    void
-    write_csv(const std::filesystem::path &path, const std::string &header,
-              const std::vector<std::vector<double>> &columns)
-    {
-      std::ofstream out(path);
-      out << header << '\n' << std::setprecision(10);
-      const std::size_t n = columns.empty() ? 0 : columns.front().size();
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t c = 0; c < columns.size(); ++c)
-          out << columns[c][i] << (c + 1 < columns.size() ? ',' : '\n');
-      if (!out.flush())
-        throw std::runtime_error("cannot write '" + path.string() + "'");
-    }
   } // namespace
+
+  ordered_json
+  to_json(const Estimate &e)
+  {
+    return {{"value", e.value}, {"uncertainty", e.uncertainty}};
+  }
+
+  ordered_json
+  to_json(const analysis::SeriesStatistics &s)
+  {
+    return {{"max", to_json(s.max)},   {"min", to_json(s.min)},         {"mean", to_json(s.mean)},
+            {"std", to_json(s.standard_deviation)}, {"steps", s.n_steps}, {"batches", s.n_batches}};
+  }
+
+  void
+  write_csv(const std::filesystem::path &path, const std::string &header,
+            const std::vector<std::vector<double>> &columns)
+  {
+    std::ofstream out(path);
+    out << header << '\n' << std::setprecision(10);
+    const std::size_t n = columns.empty() ? 0 : columns.front().size();
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < columns.size(); ++c)
+        out << columns[c][i] << (c + 1 < columns.size() ? ',' : '\n');
+    if (!out.flush())
+      throw std::runtime_error("cannot write '" + path.string() + "'");
+  }
 
   double
   settling_time(const AnalysisParameters &parameters, const structure::ConeGeometry &cone,
@@ -101,15 +100,24 @@ namespace floe::cases
         if (start_ < 0.0)
           start_ = t + settling_time(parameters_, cone_, drift_, t);
       }
-    if (start_ < 0.0 || t < start_ - 1e-12)
+    const std::optional<std::size_t> in = bin_of(t);
+    if (!in)
       return;
-    const std::size_t bin = static_cast<std::size_t>(std::max(0.0, (t - start_) / parameters_.bin_interval));
+    const std::size_t bin = *in;
     if (bin >= bins_.size())
       bins_.resize(bin + 1);
     const dem::Vec3 f = wall.total_force();
     for (int k = 0; k < 3; ++k)
       bins_[bin][k].add(f[k]);
     profiles_.add_step(wall.triangle_forces(), wall.loaded_triangles());
+  }
+
+  std::optional<std::size_t>
+  LoadAnalysis::bin_of(const double t) const
+  {
+    if (start_ < 0.0 || t < start_ - 1e-12)
+      return std::nullopt;
+    return static_cast<std::size_t>(std::max(0.0, (t - start_) / parameters_.bin_interval));
   }
 
   void

@@ -31,10 +31,20 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace floe::cases
 {
+  /// An estimate as summary.json holds it: {"value", "uncertainty"}.
+  nlohmann::ordered_json to_json(const analysis::Estimate &e);
+  /// Statistics as summary.json holds them: max, min, mean, std (estimates), steps, batches.
+  nlohmann::ordered_json to_json(const analysis::SeriesStatistics &s);
+  /// Writes a CSV file of @p header and the rows of @p columns (of equal lengths).
+  void write_csv(const std::filesystem::path &path, const std::string &header,
+                 const std::vector<std::vector<double>> &columns);
+
   /// The settling time [s] of @p parameters after a first contact at @p contact [s]: theirs,
   /// or (auto) the time the ice takes by @p drift to drift the cone's submerged face length
   /// neck_depth / sin(angle) (see above): that length over the drift speed once the ramp is over.
@@ -55,11 +65,15 @@ namespace floe::cases
     void archive_state(dem::StateArchive &archive) override;
     void finish(nlohmann::ordered_json &summary) override;
 
+    /// The bin that time @p t [s] falls in; none before the window opens.
+    std::optional<std::size_t> bin_of(double t) const;
+    /// The means of the complete bins of component @p k (0 Fx, 1 Fy, 2 Fz) [N].
+    std::vector<double> bin_means(int k) const;
+    const AnalysisParameters &parameters() const { return parameters_; }
+
   private:
     using ComponentSums = std::array<analysis::StepSums, 3>; ///< Fx, Fy, Fz [N]
 
-    /// The means of the complete bins of component @p k [N].
-    std::vector<double> bin_means(int k) const;
     nlohmann::ordered_json window() const;
     nlohmann::ordered_json spectra();
     /// Finds the breaking events (into events_) and writes them.

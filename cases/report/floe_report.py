@@ -7,15 +7,23 @@ of the study's results (cases.md section 2, physics.md section 8):
   profiles.png  the depth and polar profiles of the mean and maximum force (Figs. 13, 14)
   cracks.png    the cracks by mode over time and in plan view (cracks.csv), or else the broken
                 bonds over time (forces.csv)
+  response.png  a flexible structure's displacement, velocity and acceleration at the waterline
+                and its displacement at the top against time (response.csv)
+  response_spectrum.png  their spectra beside the load's, with the natural frequencies
 report.md holds the run's facts, the statistics in the study's Table-4 form beside the study's
 values when the drift speed is one of the study's, the window, the frequencies, the ratios of
-horizontal to vertical force and the time split. Every number in it is read from the run's
+horizontal to vertical force, a flexible structure's response and lock-in indicator, and the
+time split. Every number in it is read from the run's
 summary.json (the run's own analysis wrote it) or its scene.prm; the figures draw its CSV files.
 
 Given several folders it also writes, in the -o folder (default report/), across_runs.md with
-statistics_vs_speed.png (Fig. 15) and frequency_vs_speed.png, and across_runs.json. The one number
-computed here is the slope k of the ice-load frequency against the drift speed, f = k v, fitted
-through the origin by weighted least squares.
+statistics_vs_speed.png (Fig. 15) and frequency_vs_speed.png, and across_runs.json. The numbers
+computed here are the slope k of the ice-load frequency against the drift speed, f = k v, fitted
+through the origin by weighted least squares, the waterline's acceleration (the derivative of
+its velocity series), and, where flexible runs have a rigid run at the same drift speed beside
+them, the load's dynamic amplification (the flexible run's Fx statistics over the rigid one's);
+lock_in.png then shows the lock-in indicator over the drift speed and load_spectra.png each
+flexible run's load spectrum beside its rigid twin's.
 
 Needs numpy and matplotlib: run it with Debian's /usr/bin/python3.
 """
@@ -378,8 +386,93 @@ def plot_cracks(run, path):
             "broke, in plan view, coloured by time.")
 
 
+def response_window(ax, run):
+    start, end = run.window.get("start_s"), run.window.get("end_s")
+    if start is not None and end is not None and start < end:
+        ax.axvspan(start, end, color="tab:green", alpha=0.12, label="analysis window")
+
+
+def plot_response(run, path):
+    """response.png: the waterline's displacement, velocity and acceleration in the drift direction
+    and the top's displacement against time; the drift speed beside the velocity."""
+    response = run.csv("response.csv")
+    if response is None or response["t_s"].size < 3:
+        return None
+    t = response["t_s"]
+    acceleration = np.gradient(response["waterline_vx_m_s"], t)
+    panels = ((1e3 * response["waterline_ux_m"], "waterline u_x [mm]"), (1e3 * response["top_ux_m"], "top u_x [mm]"),
+              (response["waterline_vx_m_s"], "waterline v_x [m/s]"), (acceleration, "waterline a_x [m/s²]"))
+    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(9, 8.5))
+    for ax, (values, label) in zip(axes, panels):
+        ax.plot(t, values, lw=0.6, color="tab:blue")
+        response_window(ax, run)
+        ax.axhline(0, color="0.7", lw=0.5)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    peak = np.abs(response["waterline_vx_m_s"]).max()
+    if run.drift_speed and peak >= 0.1 * run.drift_speed:
+        for sign in (1, -1):
+            axes[2].axhline(sign * run.drift_speed, color="tab:red", ls="--", lw=1,
+                            label="± the drift speed" if sign > 0 else None)
+        axes[2].legend(fontsize=8, loc="lower left")
+    elif run.drift_speed:
+        axes[2].set_title(f"peak |v_x| {number(peak, 2)} m/s: {number(peak / run.drift_speed, 2)} of the drift speed",
+                          fontsize=9)
+    axes[-1].set_xlabel("time t [s]")
+    fig.suptitle(f"Response of the structure in the drift direction (+x), {run.summary.get('scene', run.name)}")
+    fig.tight_layout()
+    save(fig, path)
+    return ("The drift-direction displacement at the ice side of the waterline and of the top, the waterline's "
+            "velocity (dashed: ± the drift speed, where the peak reaches a tenth of it) and its acceleration (the derivative of the velocity series), "
+            "against time; shaded: the analysis window.")
+
+
+def normalised(psd, shown):
+    peak = psd[shown].max() if np.any(shown) else 0.0
+    return psd / peak if peak > 0 else psd
+
+
+def plot_response_spectrum(run, path):
+    """response_spectrum.png: the spectra of the response and of Fx, each scaled to its peak, with
+    the structure's natural frequencies and the load's dominant frequency."""
+    response, load = run.csv("response_spectrum.csv"), run.csv("spectrum.csv")
+    lock_in = get(run.summary, "analysis", "response", "lock_in")
+    if response is None or response["f_Hz"].size < 3:
+        return None
+    f = response["f_Hz"]
+    natural = get(run.summary, "structure", "natural_frequencies_hz") or []
+    upper = min(f[-1], max(3 * (natural[0] if natural else 0), 10 * (lock_in or {}).get("load_frequency_Hz", 0), 20.0))
+    shown = (f > 0) & (f <= upper)
+    fig, ax = plt.subplots(figsize=(8.5, 5))
+    curves = (("waterline_ux_m2_per_Hz", "waterline u_x"), ("waterline_vx_m2_s2_per_Hz", "waterline v_x"),
+              ("waterline_ax_m2_s4_per_Hz", "waterline a_x"), ("top_ux_m2_per_Hz", "top u_x"))
+    for column, label in curves:
+        ax.semilogy(f[shown], normalised(response[column], shown)[shown], lw=1, label=label)
+    if load is not None and load["f_Hz"].size == f.size:
+        ax.semilogy(f[shown], normalised(load["Fx_N2_per_Hz"], shown)[shown], "k", lw=1.4, label="load Fx")
+    for k, fn in enumerate(x for x in natural if x <= upper):
+        ax.axvline(fn, color="tab:red", ls="--", lw=1, label="natural frequencies in water" if k == 0 else None)
+    if lock_in:
+        f1, w = lock_in["natural_frequency_Hz"], lock_in["band_half_width_Hz"]
+        ax.axvspan(f1 - w, f1 + w, color="tab:red", alpha=0.1, label=f"f1 ± {number(w, 2)} Hz (lock-in band)")
+    ax.set_xlim(0, upper)
+    ax.set_ylim(1e-4, 2)
+    ax.set_xlabel("frequency f [Hz]")
+    ax.set_ylabel("power spectral density / its peak [-]")
+    resolution = get(run.summary, "analysis", "response", "spectra", "resolution_Hz")
+    ax.set_title(f"Spectra of the response and of the load over the window (resolution {number(resolution, 2)} Hz)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    save(fig, path)
+    return ("Welch spectra of the drift-direction response at the waterline and the top and of the load Fx, each "
+            "scaled to its peak; red: the structure's natural frequencies in water and the band round the first "
+            "that counts as lock-in.")
+
+
 FIGURES = (("forces.png", plot_forces), ("spectrum.png", plot_spectrum), ("profiles.png", plot_profiles),
-           ("cracks.png", plot_cracks))
+           ("cracks.png", plot_cracks), ("response.png", plot_response),
+           ("response_spectrum.png", plot_response_spectrum))
 
 
 def draw_figures(run):
@@ -532,15 +625,66 @@ def figures_section(figures):
     return "## Figures\n\n" + "\n\n".join(f"![{file}]({file})\n\n*{caption}*" for file, caption in figures)
 
 
+def response_section(run):
+    """A flexible structure's frequencies, response statistics, amplification and lock-in; None for
+    a rigid one."""
+    structure = run.summary.get("structure") or {}
+    if structure.get("mode") not in ("elastic", "modal"):
+        return None
+    head = "## Structural response and lock-in\n\n"
+    water, air = structure.get("natural_frequencies_hz") or [], structure.get("natural_frequencies_in_air_hz") or []
+    zeta = structure.get("damping_ratios") or []
+    rows = [(f"mode {k + 1}", number(fw), number(air[k]) if k < len(air) else "–",
+             number(zeta[k], 3) if k < len(zeta) else "–") for k, fw in enumerate(water[:6])]
+    text = head + table(("", "f in water [Hz]", "f in air [Hz]", "damping ratio [-]"), rows)
+    response = get(run.summary, "analysis", "response")
+    if not response or response.get("note"):
+        return text + f"\n\nNo response analysis: {get(response, 'note') or 'the run wrote none'}."
+    quantities = (("waterline_ux_m", "waterline u_x [mm]", 1e3), ("waterline_vx_m_s", "waterline v_x [mm/s]", 1e3),
+                  ("top_ux_m", "top u_x [mm]", 1e3))
+
+    def scaled(e, factor):
+        return {"value": e["value"] * factor, "uncertainty": e["uncertainty"] * factor} if e else None
+
+    rows = [[label] + [estimate(scaled(get(response, key, k), factor)) for k in ("mean", "std", "max", "min")]
+            + [number(get(response, "spectra", key, "dominant_frequency_Hz"))] for key, label, factor in quantities]
+    text += "\n\nThe drift-direction (x) response at the ice side of the waterline and of the top, over the analysis "
+    text += "window (the uncertainties from batch means):\n\n"
+    text += table(("", "mean", "std", "max", "min", "dominant f [Hz]"), rows)
+    amplification = response.get("dynamic_amplification") or {}
+    if amplification.get("response") is not None:
+        text += (f"\n\nDynamic amplification of the response: {number(amplification['response'], 3)} "
+                 f"({amplification['definition']}; k = {number(amplification['quasi_static_stiffness_N_per_m'], 3)} N/m).")
+    elif amplification.get("note"):
+        text += f"\n\nDynamic amplification: {amplification['note']}."
+    lock_in = response.get("lock_in")
+    if lock_in:
+        rows = [("first natural frequency in water, f1", f"{number(lock_in['natural_frequency_Hz'])} Hz"),
+                ("the band that counts as f1", f"± {number(lock_in['band_half_width_Hz'], 3)} Hz (a tenth of f1, or "
+                 f"the resolution, {number(lock_in['resolution_Hz'], 3)} Hz, where coarser)"),
+                ("dominant frequency of the load Fx", f"{number(lock_in['load_frequency_Hz'])} Hz"),
+                ("dominant frequency of the waterline's velocity", f"{number(lock_in['response_frequency_Hz'])} Hz"),
+                ("share of the load's variance at f1", number(lock_in["load_share_at_natural_frequency"], 3)),
+                ("share of the response's variance at f1", number(lock_in["response_share_at_natural_frequency"], 3)),
+                ("peak waterline velocity / drift speed", number(lock_in["peak_velocity_over_drift_speed"], 3)),
+                ("load captured by f1", "yes" if lock_in["captured"] else "no"),
+                ("locked in (captured, and half the response at f1)", "**yes**" if lock_in["locked"] else "no")]
+        text += "\n\n" + table(("lock-in indicator", ""), rows)
+        text += ("\n\nIn frequency lock-in the ice load comes at the structure's first frequency over a band of "
+                 "speeds and the peak velocity is about 1 to 1.5 times the ice's (cases.md section 3); one run "
+                 "shows capture at its speed, the sweep's report whether it holds over a band.")
+    return text
+
+
 def write_run_report(run):
     figures = draw_figures(run)
     sections = [f"# {run.summary.get('scene', run.name)}: run report", f"Run folder `{run.folder}`.",
                 facts_section(run), statistics_section(run), window_section(run), frequency_section(run),
-                ratio_section(run), figures_section(figures), time_split_section(run),
+                ratio_section(run), response_section(run), figures_section(figures), time_split_section(run),
                 "*Every number above is read from summary.json (and scene.prm for the drift speed), apart from "
                 "the frequencies over the drift speed.*"]
     with open(run.path("report.md"), "w", encoding="utf-8") as f:
-        f.write("\n\n".join(sections) + "\n")
+        f.write("\n\n".join(x for x in sections if x) + "\n")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -640,6 +784,130 @@ def fit_text(label, fit):
             f"{MODEL_TESTS_HZ_PER_M_S}, study's DEM {STUDY_DEM_HZ_PER_M_S}).")
 
 
+def is_flexible(run):
+    return get(run.summary, "structure", "mode") in ("elastic", "modal")
+
+
+def rigid_twins(runs):
+    """[(flexible run, the rigid run at its drift speed or None)] over the flexible runs."""
+    rigid = [r for r in runs if get(r.summary, "structure", "mode") == "rigid" and r.drift_speed is not None]
+    return [(r, next((q for q in rigid if abs(q.drift_speed - r.drift_speed) < SPEED_TOLERANCE), None))
+            for r in runs if is_flexible(r) and r.drift_speed is not None]
+
+
+def amplification(flexible, rigid, statistic):
+    """The flexible run's Fx statistic over the rigid twin's, with independent errors; None without."""
+    if rigid is None:
+        return None
+    a, b = get(flexible.summary, "forces", "Fx", statistic), get(rigid.summary, "forces", "Fx", statistic)
+    if not a or not b or not b["value"]:
+        return None
+    r = a["value"] / b["value"]
+    error = abs(r) * math.hypot(a["uncertainty"] / a["value"] if a["value"] else 0.0, b["uncertainty"] / b["value"])
+    return {"value": r, "uncertainty": error}
+
+
+def lock_in_table(pairs):
+    rows = []
+    for run, rigid in pairs:
+        lock_in = get(run.summary, "analysis", "response", "lock_in") or {}
+        rows.append([run.name, number(run.drift_speed), number(lock_in.get("natural_frequency_Hz")),
+                     number(lock_in.get("load_frequency_Hz")), estimate(rigid.dominant_frequency()) if rigid else "–",
+                     number(lock_in.get("response_share_at_natural_frequency"), 3),
+                     number(lock_in.get("peak_velocity_over_drift_speed"), 3),
+                     "yes" if lock_in.get("captured") else "no", "**yes**" if lock_in.get("locked") else "no",
+                     number(get(run.summary, "analysis", "response", "dynamic_amplification", "response"), 3),
+                     estimate(amplification(run, rigid, "std")), estimate(amplification(run, rigid, "mean"))])
+    header = ["flexible run", "v [m/s]", "f1 [Hz]", "load f [Hz]", "rigid twin's load f [Hz]",
+              "response share at f1", "peak v / drift v", "captured", "locked", "response amplification",
+              "Fx std / rigid's", "Fx mean / rigid's"]
+    return table(header, rows)
+
+
+def plot_lock_in(pairs, folder):
+    """lock_in.png: the load frequency (flexible and rigid) against the drift speed beside f1, the
+    share of the response at f1, and the peak velocity over the drift speed."""
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.5))
+    v = np.array([r.drift_speed for r, _ in pairs])
+    lock = [get(r.summary, "analysis", "response", "lock_in") or {} for r, _ in pairs]
+    f1 = np.array([x.get("natural_frequency_Hz", np.nan) for x in lock])
+    band = np.array([x.get("band_half_width_Hz", np.nan) for x in lock])
+    axes[0].errorbar(v, [x.get("load_frequency_Hz", np.nan) for x in lock],
+                     yerr=[x.get("resolution_Hz", 0) / 2 for x in lock], fmt="o", color="tab:blue", capsize=3,
+                     label="flexible")
+    twins = [(r.drift_speed, t.dominant_frequency()) for r, t in pairs if t and t.dominant_frequency()]
+    if twins:
+        axes[0].errorbar([a for a, _ in twins], [e["value"] for _, e in twins], yerr=[e["uncertainty"] for _, e in twins],
+                         fmt="s", mfc="none", color="0.3", capsize=3, label="rigid twin")
+    axes[0].errorbar(v, f1, yerr=band, fmt="_", ms=14, color="tab:red", elinewidth=6, alpha=0.35,
+                     label="f1 ± the lock-in band")
+    axes[0].set_ylabel("dominant load frequency [Hz]")
+    axes[1].plot(v, [x.get("response_share_at_natural_frequency", np.nan) for x in lock], "o", color="tab:blue")
+    axes[1].axhline(0.5, color="tab:red", ls="--", lw=1, label="locked above (with capture)")
+    axes[1].set_ylim(0, 1.05)
+    axes[1].set_ylabel("share of the response's variance at f1 [-]")
+    axes[2].plot(v, [x.get("peak_velocity_over_drift_speed", np.nan) for x in lock], "o", color="tab:blue")
+    axes[2].axhspan(1.0, 1.5, color="tab:red", alpha=0.12, label="lock-in's 1 to 1.5 (cases.md)")
+    axes[2].set_ylabel("peak waterline velocity / drift speed [-]")
+    for ax in axes:
+        ax.set_xlabel("drift speed v [m/s]")
+        ax.set_xlim(0, 1.15 * v.max())
+        ax.grid(alpha=0.3)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize=8, loc="best")
+    fig.suptitle("Lock-in indicator against the drift speed")
+    fig.tight_layout()
+    save(fig, os.path.join(folder, "lock_in.png"))
+
+
+def plot_load_spectra(pairs, folder):
+    """load_spectra.png: each flexible run's Fx spectrum beside its rigid twin's, with f1."""
+    pairs = [(r, t) for r, t in pairs if t is not None and r.csv("spectrum.csv") is not None
+             and t.csv("spectrum.csv") is not None]
+    if not pairs:
+        return False
+    fig, axes = plt.subplots(len(pairs), 1, figsize=(8, 2.8 * len(pairs) + 0.6), squeeze=False)
+    for ax, (run, rigid) in zip(axes[:, 0], pairs):
+        f1 = get(run.summary, "analysis", "response", "lock_in", "natural_frequency_Hz") or 0.0
+        upper = max(20.0, 4 * f1)
+        for r, label, colour in ((run, "flexible", "tab:blue"), (rigid, "rigid", "0.3")):
+            spectrum = r.csv("spectrum.csv")
+            shown = (spectrum["f_Hz"] > 0) & (spectrum["f_Hz"] <= upper)
+            ax.semilogy(spectrum["f_Hz"][shown], spectrum["Fx_N2_per_Hz"][shown], color=colour, lw=1, label=label)
+        if f1:
+            ax.axvline(f1, color="tab:red", ls="--", lw=1, label=f"f1 = {number(f1, 3)} Hz")
+        ax.set_xlim(0, min(upper, run.csv("spectrum.csv")["f_Hz"][-1]))
+        ax.set_title(f"{run.name} (v = {number(run.drift_speed)} m/s)", fontsize=9)
+        ax.set_ylabel("Fx PSD [N²/Hz]")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="upper right")
+    axes[-1, 0].set_xlabel("frequency f [Hz]")
+    fig.tight_layout()
+    save(fig, os.path.join(folder, "load_spectra.png"))
+    return True
+
+
+def lock_in_sections(runs, folder):
+    """The across-runs report's lock-in part: [] without flexible runs."""
+    pairs = rigid_twins(runs)
+    if not pairs:
+        return []
+    plot_lock_in(pairs, folder)
+    sections = ["## Lock-in across the drift speeds", lock_in_table(pairs),
+                "Each flexible run's lock-in indicator (its own report defines it) and its load's dynamic "
+                "amplification: its Fx statistics over those of the rigid run at the same drift speed (the "
+                "rigid twin), with independent errors. Lock-in is a band of speeds over which the load "
+                "stays captured by f1 while the rigid twin's load frequency moves with the speed.",
+                "![lock_in.png](lock_in.png)\n\n*Left: the dominant load frequency of the flexible runs (with half "
+                "the resolution) and of their rigid twins against the drift speed, beside f1 and its band; middle: "
+                "the share of the waterline velocity's variance at f1; right: the peak waterline velocity over the "
+                "drift speed.*"]
+    if plot_load_spectra(pairs, folder):
+        sections.append("![load_spectra.png](load_spectra.png)\n\n*The Fx spectrum of each flexible run beside "
+                        "its rigid twin's, with the first natural frequency in water.*")
+    return sections
+
+
 def write_across_runs(runs, folder):
     os.makedirs(folder, exist_ok=True)
     runs = sorted(runs, key=lambda r: (r.drift_speed is None, r.drift_speed or 0.0))
@@ -664,6 +932,7 @@ def write_across_runs(runs, folder):
             "and Fz against drift speed with their uncertainties; open diamonds: the study's values at 0.08 and "
             "0.20 m/s.*",
         ]
+    sections += lock_in_sections(runs, folder)
     with open(os.path.join(folder, "across_runs.md"), "w", encoding="utf-8") as f:
         f.write("\n\n".join(sections) + "\n")
     result = {"fit": "f = k v through the origin, weighted least squares; k and its standard error [Hz per m/s]",

@@ -1,7 +1,7 @@
 #!/bin/bash
 # A run killed (SIGTERM) and restarted from its checkpoint ends as the uninterrupted run: the same
-# force, response and crack series, byte for byte, every row once, the same load analysis (its
-# statistics, spectra, breaking events and profiles) and the same summary counts.
+# force, response and crack series, byte for byte, every row once, the same load and response
+# analyses (statistics, spectra, breaking events, profiles, lock-in) and the same summary counts.
 # The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
 # 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
 # structure's state and the coupling window (MODE elastic); or on the rigid cone moving with a
@@ -21,7 +21,7 @@ settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "
 analysis=(spectrum.csv breaking_events.csv profile_depth.csv profile_polar.csv)
 if [ "$mode" == elastic ]; then
   settings+=(--set "Structure/mode=elastic" --set "Coupling/steps per exchange=3")
-  files=(forces.csv response.csv cracks.csv "${analysis[@]}")
+  files=(forces.csv response.csv response_spectrum.csv cracks.csv "${analysis[@]}")
 else
   # The rigid run is fast: long enough that the kill after its first checkpoint comes mid-run.
   settings+=(--set "Structure/rigid velocity=-0.05, 0, 0" --set "Run/end time=0.2"
