@@ -11,7 +11,8 @@ namespace floe::cases
 {
   namespace
   {
-    const std::string usage = "usage: floe run|check SCENE.prm [--set section/key=value ...] [-o DIR] (check: [--modes])"
+    const std::string usage = "usage: floe run|check SCENE.prm [--set section/key=value ...] [-o DIR] (run: [--overwrite];"
+                              " check: [--modes])"
                               " | floe run --restart DIR [--set \"Run/end time=T\"]"
                               " | floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T]"
                               " [--set ...] [-o DIR]"
@@ -72,9 +73,15 @@ namespace floe::cases
               c.converge_modes = true;
               continue;
             }
-          if (option == "--modes" || option == "--grid")
-            throw dem::InputError("option '" + option + "' is for floe " + (option == "--modes" ? "check" : "sweep") +
-                                  ", not floe " + c.command + "; " + usage);
+          if (option == "--overwrite" && c.command == "run" && !c.restart)
+            {
+              c.overwrite = true;
+              continue;
+            }
+          if (option == "--modes" || option == "--grid" || option == "--overwrite")
+            throw dem::InputError("option '" + option + "' is for " +
+                                  (option == "--modes" ? "floe check" : option == "--grid" ? "floe sweep" : "a new floe run") +
+                                  ", not floe " + c.command + (c.restart ? " --restart" : "") + "; " + usage);
           if (!takes_value(option, c))
             throw dem::InputError((option.rfind('-', 0) == 0 ? "unknown option '" + option + "'"
                                                              : "unexpected argument '" + option + "' (one scene at a time)") +
@@ -151,9 +158,10 @@ namespace floe::cases
     return "floe: level ice, a sheet of bonded spheres, drifting against a cone on a shaft (rigid, elastic\n"
            "or modal), and the four-point bending test that calibrates the ice's bond strength.\n"
            "\n"
-           "  floe run SCENE.prm [--set section/key=value ...] [-o DIR]\n"
+           "  floe run SCENE.prm [--set section/key=value ...] [-o DIR] [--overwrite]\n"
            "      runs the scene into DIR (default out/<scene name>): forces, summary.json, report.md,\n"
            "      VTK for ParaView, checkpoints. SIGINT or SIGTERM writes a checkpoint and stops.\n"
+           "      A DIR holding an earlier run is refused; --overwrite clears it first.\n"
            "  floe run --restart DIR [--set \"Run/end time=T\"]\n"
            "      continues the run in DIR from its checkpoint (only Run/... may change)\n"
            "  floe check SCENE.prm [--modes] [--set ...]\n"

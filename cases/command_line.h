@@ -1,6 +1,6 @@
 #pragma once
 // The command line of `floe`:
-//   floe run   SCENE.prm [--set section/key=value ...] [-o DIR]
+//   floe run   SCENE.prm [--set section/key=value ...] [-o DIR] [--overwrite]
 //   floe run   --restart DIR [--set "Run/end time=T"]
 //   floe check SCENE.prm [--set section/key=value ...]
 //   floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T] [--set ...] [-o DIR]
@@ -29,6 +29,7 @@ namespace floe::cases
     bool                     grid = false;  ///< sweep: every combination of the varied values
     std::size_t              reference = 0; ///< sweep: the member the others are compared with
     bool                     converge_modes = false; ///< check: the modes against a finer mesh
+    bool                     overwrite = false; ///< run: clear an output folder of an earlier run
   };
 
   /// Throws dem::InputError with the usage for a command line that is not one of the above; a

@@ -1,7 +1,7 @@
 // floe: runs a scene of level ice drifting against the cone (rigid, elastic or modal) and writes
 // what users read (README: "Running a scene").
 //
-//   floe run   SCENE.prm [--set section/key=value ...] [-o DIR]
+//   floe run   SCENE.prm [--set section/key=value ...] [-o DIR] [--overwrite]
 //   floe run   --restart DIR [--set "Run/end time=T"]
 //   floe check SCENE.prm [--set section/key=value ...]
 //   floe calibrate SCENE.prm --target-flexural-strength SIGMA [--tolerance T] [--set ...] [-o DIR]
@@ -19,6 +19,7 @@
 // written). A sweep exits with its first member's status that is not 0 (cases/sweep.h).
 #include "cases/bending/bending_command.h"
 #include "cases/command_line.h"
+#include "cases/output_folder.h"
 #include "cases/parameters/parameter_listing.h"
 #include "cases/parameters/scene_kind.h"
 #include "cases/report.h"
@@ -49,6 +50,8 @@ namespace
     const cases::Scene scene = cases::Scene::read(c.scene_file, c.overrides, prm);
     if (scene.run.threads > 0)
       omp_set_num_threads(scene.run.threads);
+    if (c.command == "run" && !c.restart)
+      cases::prepare_output_folder(c.output, c.overwrite);
     cases::Run run(scene, prm, {c.scene_file, c.output, c.restart});
     run.print_plan(c.converge_modes);
     return c.command == "check" ? 0 : run.run();

@@ -16,6 +16,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 namespace floe::cases
 {
@@ -37,7 +38,17 @@ namespace floe::cases
     , timer_(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times)
     , simulation_(scene.build(timer_))
     , clock_(timer_)
-  {}
+  {
+    // a run shorter than its step would take none, and say it was done
+    const double step = simulation_.system->time_step();
+    if (scene.run.end_time < 0.5 * step)
+      {
+        std::ostringstream message;
+        message << "parameter 'Run/end time' = " << scene.run.end_time << " s is shorter than half the time step ("
+                << step << " s): the run would take no step; give an end time of at least the step";
+        throw dem::InputError(message.str());
+      }
+  }
 
   void
   Run::print_plan(const bool converge_modes) const

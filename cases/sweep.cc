@@ -109,10 +109,11 @@ namespace floe::cases
     {
       if (p.start != Start::restart)
         {
+          // a fresh member's folder may hold what a run left without a checkpoint: run it anew
           std::vector<std::string> a{floe, "run", c.scene_file};
           for (const std::string &o : p.overrides)
             a.insert(a.end(), {"--set", o});
-          a.insert(a.end(), {"-o", p.folder.string()});
+          a.insert(a.end(), {"-o", p.folder.string(), "--overwrite"});
           return a;
         }
       std::vector<std::string> a{floe, "run", "--restart", p.folder.string()};

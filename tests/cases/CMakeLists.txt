@@ -22,3 +22,6 @@ set_tests_properties(cases.TheSweepTablesEachMembersSummary PROPERTIES LABELS fa
 add_test(NAME cases.DefaultSceneBreaksTheIceWithCroasdaleLoads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_scene_loads.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
 set_tests_properties(cases.DefaultSceneBreaksTheIceWithCroasdaleLoads PROPERTIES LABELS long TIMEOUT 1800)
+add_test(NAME cases.AStiffHeavyFlexibleConeGivesTheRigidConesLoads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stiff_structure_is_rigid.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
+set_tests_properties(cases.AStiffHeavyFlexibleConeGivesTheRigidConesLoads PROPERTIES LABELS long TIMEOUT 1800)

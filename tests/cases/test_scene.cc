@@ -4,6 +4,7 @@
 #include "cases/ice_sheet.h"
 #include "cases/monitor.h"
 #include "cases/parameters/entries.h"
+#include "cases/run.h"
 #include "cases/scene.h"
 #include "dem/input_error.h"
 #include "dem/lattice.h"
@@ -388,4 +389,21 @@ TEST(SampleTimes, EveryPeriodFromTheFirstWithoutDrift)
   EXPECT_EQ(n, 3000);
   cases::SampleTimes never(0.0, 0.0);
   EXPECT_FALSE(never.due(1.0));
+}
+
+TEST(SceneParameters, ARunShorterThanHalfItsStepIsRefusedRatherThanDoneWithoutAStep)
+{
+  dealii::ParameterHandler prm;
+  const cases::Scene        scene = cases::Scene::read("", {"Ice/width=0.1", "Ice/length=0.1", "Run/end time=1e-7"}, prm);
+  try
+    {
+      cases::Run run(scene, prm, {"", "unused", false});
+      FAIL() << "a run of 1e-7 s was accepted";
+    }
+  catch (const dem::InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("'Run/end time' = 1e-07 s is shorter than half the time step"),
+                std::string::npos)
+        << e.what();
+    }
 }
