@@ -38,6 +38,30 @@ namespace floe::cases
       return static_cast<double>(probe.particles().size()) * steps / seconds;
     }
 
+    /// The wall time [s] of one step of @p simulation's flexible structure here and now, timed
+    /// over a few steps under no load from its state, which is put back after; 0 for a rigid one.
+    double
+    measured_structure_step(const Simulation &simulation)
+    {
+      using clock                = std::chrono::steady_clock;
+      structure::Structure *s    = simulation.structure.get();
+      if (!s || !simulation.loop->flexible())
+        return 0.0;
+      const std::vector<double>          state = s->state();
+      const std::vector<Eigen::Vector3d> no_load(s->surface_vertices().size(), Eigen::Vector3d::Zero());
+      const auto                         start = clock::now();
+      std::size_t                        steps = 0;
+      double                             seconds = 0.0;
+      while (steps < 3 || (seconds < speed_probe_seconds && steps < speed_probe_steps))
+        {
+          s->advance(no_load);
+          ++steps;
+          seconds = std::chrono::duration<double>(clock::now() - start).count();
+        }
+      s->restore(state);
+      return seconds / steps;
+    }
+
     void
     print_structure(const Simulation &simulation, const structure::StructureParameters &p)
     {
@@ -172,5 +196,12 @@ namespace floe::cases
                 steps, scene.run.end_time, steps * n, system.memory_bytes() / 1e6, steps * n / speed, speed,
                 n >= dem::System::min_particles_for_threads ? omp_get_max_threads() : 1,
                 n / system.time_step() / speed);
+    if (const double step = measured_structure_step(simulation); step > 0.0)
+      {
+        const double structure_steps = std::ceil(steps / simulation.loop->steps_per_exchange());
+        std::printf("and about %.0f s for the structure: %.0f steps of %.3g ms measured here (the mapping of loads "
+                    "and motion not counted); about %.0f s in all\n",
+                    structure_steps * step, structure_steps, 1e3 * step, steps * n / speed + structure_steps * step);
+      }
   }
 } // namespace floe::cases

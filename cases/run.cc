@@ -45,7 +45,8 @@ namespace floe::cases
       {
         std::ostringstream message;
         message << "parameter 'Run/end time' = " << scene.run.end_time << " s is shorter than half the time step ("
-                << step << " s): the run would take no step; give an end time of at least the step";
+                << step << " s): the run would take no step; give an end time of at least the step, or see what "
+                << "sets so long a step (floe check prints its limits)";
         throw dem::InputError(message.str());
       }
   }

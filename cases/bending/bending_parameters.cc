@@ -44,10 +44,10 @@ namespace floe::cases::bending
       beam.width             = prm.get_double("width");
       beam.particle_diameter = prm.get_double("particle diameter");
       beam.n_layers          = prm.get_integer("layers");
-      parse_material(prm, beam.material);
+      parse_material(prm, "Beam", beam.material);
       parse_interaction(prm, beam.interaction);
       beam.contact_law = parse_contact_law(prm);
-      parse_bonds(prm, beam.material, beam.bonds);
+      parse_bonds(prm, "Beam", beam.material, beam.bonds);
       prm.leave_subsection();
     }
 

@@ -9,15 +9,15 @@ namespace floe::cases
   namespace
   {
     /// Bumped whenever what the run section holds changes (1: the monitors' states, floe 0.3;
-    /// 2: the load analysis's; 3: the crack series).
-    constexpr std::uint32_t run_section_layout = 3;
+    /// 2: the load analysis's; 3: the crack series; 4: the response analysis).
+    constexpr std::uint32_t run_section_layout = 4;
   } // namespace
 
   Checkpoints::Checkpoints(Simulation &simulation, const std::filesystem::path &folder, const double interval,
                            std::vector<Monitor *> monitors, RunClock &clock)
     : simulation_(simulation)
     , path_(folder / "checkpoint.bin")
-    , times_(interval, interval)
+    , times_(interval, interval, simulation.system->time_step())
     , monitors_(std::move(monitors))
     , clock_(clock)
   {}

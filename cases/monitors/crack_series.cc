@@ -19,8 +19,8 @@ namespace floe::cases
                            const double row_interval, const double frame_interval)
     : simulation_(simulation)
     , path_((folder / "cracks.csv").string())
-    , row_times_(row_interval, row_interval)
-    , frame_times_(frame_interval, frame_interval)
+    , row_times_(row_interval, row_interval, simulation.system->time_step())
+    , frame_times_(frame_interval, frame_interval, simulation.system->time_step())
     , frames_(folder, "cracks")
   {}
 
@@ -85,6 +85,9 @@ namespace floe::cases
         write_new_rows();
         rows_->flush();
       }
+    const dem::System &system = *simulation_.system;
+    if (summary.value("status", "") == "done" && !frame_times_.at_last(system.time()))
+      frames_.write_cracks(system.time(), system.broken_bonds());
     std::size_t n_shear = 0;
     for (const dem::BrokenBond &c : simulation_.system->broken_bonds())
       n_shear += c.mode == dem::BondState::broken_shear;

@@ -7,7 +7,7 @@ namespace floe::cases
     : simulation_(simulation)
     , path_(path.string())
     , columns_(std::move(columns))
-    , times_(interval, interval)
+    , times_(interval, interval, simulation.system->time_step())
   {}
 
   void
@@ -22,6 +22,14 @@ namespace floe::cases
   {
     if (times_.due(simulation_.system->time()))
       writer_->write_row(row());
+  }
+
+  void
+  CsvSeries::finish(nlohmann::ordered_json &summary)
+  {
+    if (writer_ && summary.value("status", "") == "done" && !times_.at_last(simulation_.system->time()))
+      writer_->write_row(row());
+    flush();
   }
 
   void

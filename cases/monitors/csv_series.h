@@ -1,7 +1,7 @@
 #pragma once
 // What the time-series monitors share: one CSV file (dem::TimeSeriesWriter) with a row every
-// interval of simulated time, the first at t = 0, continued after a restart from the row the
-// checkpoint counted. A series says only what its row holds (row()) and may keep more state
+// interval of simulated time, the first at t = 0, and one at the end of a run done, continued
+// after a restart from the row the checkpoint counted. A series says only what its row holds (row()) and may keep more state
 // through archive_extra().
 #include "cases/monitor.h"
 #include "cases/simulation.h"
@@ -25,7 +25,8 @@ namespace floe::cases
       if (writer_)
         writer_->flush();
     }
-    void finish(nlohmann::ordered_json &) override { flush(); }
+    /// The final row (a run done), then flush.
+    void finish(nlohmann::ordered_json &summary) override;
 
   protected:
     /// The series @p path with @p columns (names with units), a row every @p interval [s].

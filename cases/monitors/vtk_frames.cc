@@ -24,7 +24,7 @@ namespace floe::cases
   VtkFrames::VtkFrames(const Simulation &simulation, const std::filesystem::path &folder, const double interval)
     : simulation_(simulation)
     , folder_(folder)
-    , times_(interval, interval)
+    , times_(interval, interval, simulation.system->time_step())
     , particles_(folder, "particles")
     , surface_(folder, "surface")
   {
@@ -44,6 +44,13 @@ namespace floe::cases
   VtkFrames::sample()
   {
     if (times_.due(simulation_.system->time()))
+      write_frame();
+  }
+
+  void
+  VtkFrames::finish(nlohmann::ordered_json &summary)
+  {
+    if (summary.value("status", "") == "done" && !times_.at_last(simulation_.system->time()))
       write_frame();
   }
 

@@ -1,5 +1,6 @@
 #pragma once
-// The VTK series for ParaView, a frame every Run/frame interval from t = 0: particles.pvd (the
+// The VTK series for ParaView, a frame every Run/frame interval from t = 0 and one at the end of
+// a run done: particles.pvd (the
 // ice with its bonds), surface.pvd (the structure's wetted surface as the DEM sees it, with force
 // and pressure per triangle) and, for an elastic or modal structure, structure.pvd (the FE model
 // with displacement, velocity and von Mises stress) and modes.vtu (the natural mode shapes,
@@ -27,6 +28,8 @@ namespace floe::cases
     void start() override;
     void sample() override;
     void archive_state(dem::StateArchive &archive) override;
+    /// The final frame of a run done.
+    void finish(nlohmann::ordered_json &summary) override;
 
   private:
     using FrameList = std::vector<std::pair<double, std::string>>; ///< (time [s], file)

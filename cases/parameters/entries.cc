@@ -32,11 +32,13 @@ namespace floe::cases
   }
 
   void
-  parse_material(dealii::ParameterHandler &prm, dem::Material &material)
+  parse_material(dealii::ParameterHandler &prm, const std::string &section, dem::Material &material)
   {
     material.youngs_modulus = prm.get_double("youngs modulus");
     material.poisson_ratio  = prm.get_double("poisson ratio");
     material.density        = prm.get_double("density");
+    dem::require_positive(section + "/youngs modulus", material.youngs_modulus, "Pa");
+    dem::require_positive(section + "/density", material.density, "kg/m^3");
   }
 
   void
@@ -100,7 +102,8 @@ namespace floe::cases
   }
 
   void
-  parse_bonds(dealii::ParameterHandler &prm, const dem::Material &material, dem::ParallelBondParameters &bonds)
+  parse_bonds(dealii::ParameterHandler &prm, const std::string &section, const dem::Material &material,
+              dem::ParallelBondParameters &bonds)
   {
     prm.enter_subsection("Bonds");
     bonds.youngs_modulus        = material.youngs_modulus;
@@ -111,5 +114,9 @@ namespace floe::cases
     bonds.absolute_normal_force = prm.get("failure criterion") == "absolute";
     bonds.damping_ratio         = prm.get_double("damping ratio");
     prm.leave_subsection();
+    dem::require_positive(section + "/Bonds/tensile strength", bonds.tensile_strength, "Pa");
+    dem::require_positive(section + "/Bonds/shear strength", bonds.shear_strength, "Pa");
+    dem::require_in_range(section + "/Bonds/radius ratio", bonds.radius_ratio, "", 0.0, dem::Bound::open, 1.0,
+                          dem::Bound::closed);
   }
 } // namespace floe::cases

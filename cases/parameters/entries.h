@@ -17,9 +17,10 @@ namespace floe::cases
   /// @p x as the shortest text that reads back to the same double ("0.0123", "2e+11").
   std::string default_text(double x);
 
-  /// "youngs modulus", "poisson ratio", "density", with @p defaults' values.
+  /// "youngs modulus", "poisson ratio", "density", with @p defaults' values. The parse functions
+  /// check what the patterns cannot, naming the entries under @p section ("Ice", "Beam").
   void declare_material(dealii::ParameterHandler &prm, const dem::Material &defaults);
-  void parse_material(dealii::ParameterHandler &prm, dem::Material &material);
+  void parse_material(dealii::ParameterHandler &prm, const std::string &section, dem::Material &material);
 
   /// "restitution", "friction", "rolling friction", with @p defaults' values.
   void declare_interaction(dealii::ParameterHandler &prm, const dem::InteractionProperties &defaults);
@@ -32,5 +33,6 @@ namespace floe::cases
   /// criterion" (signed | absolute), with @p defaults' values. parse_bonds() takes the bonds'
   /// E and nu from @p material, the material of the particles they join.
   void declare_bonds(dealii::ParameterHandler &prm, const dem::ParallelBondParameters &defaults);
-  void parse_bonds(dealii::ParameterHandler &prm, const dem::Material &material, dem::ParallelBondParameters &bonds);
+  void parse_bonds(dealii::ParameterHandler &prm, const std::string &section, const dem::Material &material,
+                   dem::ParallelBondParameters &bonds);
 } // namespace floe::cases

@@ -65,7 +65,7 @@ namespace floe::cases
     particle_diameter = prm.get_double("particle diameter");
     n_layers          = prm.get_integer("layers");
     lattice_rows      = prm.get("lattice rows") == "across drift" ? LatticeRows::across_drift : LatticeRows::along_drift;
-    parse_material(prm, material);
+    parse_material(prm, "Ice", material);
     parse_interaction(prm, interaction);
     contact_law  = parse_contact_law(prm);
     drift_speed  = prm.get_double("drift speed");
@@ -78,7 +78,7 @@ namespace floe::cases
     const std::string sides = prm.get("side boundary");
     side_boundary    = sides == "walls" ? SideBoundary::walls : sides == "driven" ? SideBoundary::driven : SideBoundary::free;
     side_strip_width = prm.get_double("side strip width");
-    parse_bonds(prm, material, bonds);
+    parse_bonds(prm, "Ice", material, bonds);
     prm.leave_subsection();
     if (window_length > 0.0)
       dem::require_in_range("Ice/window length (0 for none)", window_length, "m", 4.0 * pusher_depth,

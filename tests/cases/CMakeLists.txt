@@ -25,3 +25,6 @@ set_tests_properties(cases.DefaultSceneBreaksTheIceWithCroasdaleLoads PROPERTIES
 add_test(NAME cases.AStiffHeavyFlexibleConeGivesTheRigidConesLoads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stiff_structure_is_rigid.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
 set_tests_properties(cases.AStiffHeavyFlexibleConeGivesTheRigidConesLoads PROPERTIES LABELS long TIMEOUT 1800)
+add_test(NAME cases.ARunDoneWritesItsFinalState
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/final_state.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
+set_tests_properties(cases.ARunDoneWritesItsFinalState PROPERTIES LABELS fast TIMEOUT 600)

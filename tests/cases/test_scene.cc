@@ -133,6 +133,13 @@ TEST(SceneParameters, ABadValueIsRefusedWithItsNameAndRange)
   EXPECT_NE(wall.find("Structure/wall thickness"), std::string::npos) << wall;
   EXPECT_NE(wall.find("valid range"), std::string::npos) << wall;
   EXPECT_NE(refusal<dem::InputError>("Structure/rigid velocity=0.1, 0").find("rigid velocity"), std::string::npos);
+  // The ice's material and bonds by the names a scene gives them, not the solver's own.
+  for (const std::string entry : {"Ice/youngs modulus", "Ice/density", "Ice/Bonds/tensile strength",
+                                  "Ice/Bonds/shear strength", "Ice/Bonds/radius ratio"})
+    {
+      const std::string message = refusal<dem::InputError>(entry + "=0");
+      EXPECT_NE(message.find("parameter '" + entry + "' = 0"), std::string::npos) << message;
+    }
 }
 
 TEST(SceneParameters, APrescribedMotionIsForTheRigidModeOnly)
@@ -372,21 +379,24 @@ TEST(IceSheet, AWindowIsRefusedShorterThanFourPusherDepths)
   EXPECT_NE(message.find("0.1"), std::string::npos) << message;
 }
 
-TEST(SampleTimes, EveryPeriodFromTheFirstWithoutDrift)
+TEST(SampleTimes, EveryPeriodFromTheFirstWithoutDriftEachAtTheNearestStep)
 {
-  // A period of 2e-4 s sampled at steps of 6e-6 s for 10^5 steps: each sample within a step
-  // after its time, 10^5 x 6e-6 / 2e-4 = 3000 of them after the one at t = 0.
-  cases::SampleTimes times(2e-4, 2e-4);
+  // A period of 2e-4 s sampled at steps of 6e-6 s for 10^5 steps: each sample within half a step
+  // of its time, 10^5 x 6e-6 / 2e-4 = 3000 of them after the one at t = 0; the last at the
+  // final step, which at_last() knows.
   const double       dt = 6e-6;
-  int                n  = 0;
+  cases::SampleTimes times(2e-4, 2e-4, dt);
+  EXPECT_TRUE(times.at_last(0.0));
+  int n = 0;
   for (int step = 1; step <= 100000; ++step)
     if (times.due(step * dt))
       {
         ++n;
-        EXPECT_LT(step * dt - n * 2e-4, dt + 1e-12);
-        EXPECT_GE(step * dt - n * 2e-4, -1e-12);
+        EXPECT_LE(std::abs(step * dt - n * 2e-4), 0.5 * dt + 1e-12);
       }
   EXPECT_EQ(n, 3000);
+  EXPECT_TRUE(times.at_last(100000 * dt));
+  EXPECT_FALSE(times.at_last(100001 * dt));
   cases::SampleTimes never(0.0, 0.0);
   EXPECT_FALSE(never.due(1.0));
 }
