@@ -50,10 +50,11 @@ namespace
     const cases::Scene scene = cases::Scene::read(c.scene_file, c.overrides, prm);
     if (scene.run.threads > 0)
       omp_set_num_threads(scene.run.threads);
-    if (c.command == "run" && !c.restart)
-      cases::prepare_output_folder(c.output, c.overwrite);
+    const bool clear = c.command == "run" && !c.restart && cases::output_folder_to_clear(c.output, c.overwrite);
     cases::Run run(scene, prm, {c.scene_file, c.output, c.restart});
     run.print_plan(c.converge_modes);
+    if (clear)
+      cases::clear_output_folder(c.output);
     return c.command == "check" ? 0 : run.run();
   }
 } // namespace

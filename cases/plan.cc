@@ -39,7 +39,9 @@ namespace floe::cases
     }
 
     /// The wall time [s] of one step of @p simulation's flexible structure here and now, timed
-    /// over a few steps under no load from its state, which is put back after; 0 for a rigid one.
+    /// over a few steps under no load from its state, which is put back after (the plan is
+    /// printed before a run starts, and the run goes on from that state); 0 for a rigid one.
+    /// Only the structure's cost counters keep the probe's steps.
     double
     measured_structure_step(const Simulation &simulation)
     {

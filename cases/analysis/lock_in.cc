@@ -45,6 +45,7 @@ namespace floe::cases::analysis
     for (const double v : velocity)
       r.peak_velocity = std::max(r.peak_velocity, std::abs(v));
     r.peak_velocity_over_drift = drift_speed > 0.0 ? r.peak_velocity / drift_speed : 0.0;
+    r.resolved = r.resolution <= band_fraction * natural_frequency;
     r.captured = std::abs(r.load_frequency - natural_frequency) <= r.band_half_width;
     r.locked   = r.captured && r.response_share >= locked_response_share;
     return r;

@@ -18,6 +18,9 @@
 
 namespace floe::cases::analysis
 {
+  /// One run's indicator (see above). It is *resolved* where the spectra's resolution is no
+  /// coarser than a tenth of f1; where it is coarser the band widens to the resolution, and a
+  /// capture says little (a window too short for the structure's frequency).
   struct LockInIndicator
   {
     double natural_frequency        = 0.0; ///< f1, of the structure in water [Hz]
@@ -29,6 +32,7 @@ namespace floe::cases::analysis
     double response_share           = 0.0; ///< of the response velocity's variance in the band [-]
     double peak_velocity            = 0.0; ///< max |v| [m/s]
     double peak_velocity_over_drift = 0.0; ///< [-]; 0 without a drift speed
+    bool   resolved                 = false;
     bool   captured                 = false;
     bool   locked                   = false;
   };
@@ -40,8 +44,8 @@ namespace floe::cases::analysis
   /// The indicator of a @p load [N] and a waterline @p velocity [m/s] sampled together at
   /// @p sample_rate [Hz] (the shorter sets the length), with Welch segments of
   /// @p segment_length samples, for a structure of first natural frequency
-  /// @p natural_frequency [Hz] in ice drifting at @p drift_speed [m/s]. All zero (and neither
-  /// captured nor locked) when the series are too short for a spectrum.
+  /// @p natural_frequency [Hz] in ice drifting at @p drift_speed [m/s]. All zero (neither
+  /// resolved, captured nor locked) when the series are too short for a spectrum.
   LockInIndicator lock_in_indicator(std::vector<double> load, std::vector<double> velocity, double sample_rate,
                                     std::size_t segment_length, double natural_frequency, double drift_speed);
 } // namespace floe::cases::analysis

@@ -25,6 +25,7 @@ namespace floe::cases
               {"response_share_at_natural_frequency", r.response_share},
               {"peak_velocity_m_per_s", r.peak_velocity},
               {"peak_velocity_over_drift_speed", r.peak_velocity_over_drift},
+              {"resolved", r.resolved},
               {"captured", r.captured},
               {"locked", r.locked}};
     }
@@ -79,9 +80,10 @@ namespace floe::cases
   ordered_json
   ResponseAnalysis::spectra(const std::vector<std::vector<double>> &series)
   {
+    // the load's segment length, so that response_spectrum.csv shares spectrum.csv's frequencies
     const AnalysisParameters &p    = load_.parameters();
     const double              rate = 1.0 / p.bin_interval;
-    const std::size_t         n    = series.front().size() / p.segments;
+    const std::size_t         n    = load_.bin_means(0).size() / p.segments;
     std::vector<std::vector<double>> columns;
     ordered_json                     j;
     for (int k = 0; k < 3; ++k)
@@ -101,7 +103,8 @@ namespace floe::cases
               acceleration.push_back(std::pow(2.0 * M_PI * s.frequency[i], 2) * s.density[i]);
             columns.push_back(acceleration);
           }
-        j["resolution_Hz"] = s.resolution;
+        if (k == 0)
+          j["resolution_Hz"] = s.resolution;
       }
     write_csv(folder_ / "response_spectrum.csv",
               "f_Hz,waterline_ux_m2_per_Hz,waterline_vx_m2_s2_per_Hz,waterline_ax_m2_s4_per_Hz,top_ux_m2_per_Hz",
@@ -111,18 +114,20 @@ namespace floe::cases
   }
 
   ordered_json
-  ResponseAnalysis::amplification(const analysis::SeriesStatistics &waterline_ux) const
+  ResponseAnalysis::amplification(const std::vector<double> &waterline_ux) const
   {
-    std::vector<analysis::StepSums> fx;
-    for (const double f : load_.bin_means(0))
-      fx.emplace_back().add(f);
-    const analysis::SeriesStatistics load = analysis::batch_statistics(fx, 1);
-    const double                     u    = waterline_ux.mean.value;
-    if (!(u > 0.0) || !(load.mean.value > 0.0) || !(load.standard_deviation.value > 0.0))
+    const auto statistics = [](const std::vector<double> &x) {
+      analysis::StepSums sums;
+      for (const double v : x)
+        sums.add(v);
+      return sums;
+    };
+    const analysis::StepSums u = statistics(waterline_ux), f = statistics(load_.bin_means(0));
+    if (!(u.mean() > 0.0) || !(f.mean() > 0.0) || !(f.standard_deviation() > 0.0))
       return {{"note", "the load or the waterline's mean displacement is not positive: no quasi-static stiffness"}};
-    const double k = load.mean.value / u;
+    const double k = f.mean() / u.mean();
     return {{"quasi_static_stiffness_N_per_m", k},
-            {"response", waterline_ux.standard_deviation.value * k / load.standard_deviation.value},
+            {"response", u.standard_deviation() * k / f.standard_deviation()},
             {"definition", "std(u_x) / (std(F_x) / k), k = mean(F_x) / mean(u_x), over the bins' means"}};
   }
 
@@ -154,10 +159,14 @@ namespace floe::cases
         r[response_names[k]]  = to_json(statistics[k]);
       }
     r["spectra"]               = spectra(series);
-    r["dynamic_amplification"] = amplification(statistics[0]);
-    if (!frequencies.empty())
-      r["lock_in"] = to_json(analysis::lock_in_indicator(load_.bin_means(0), series[1], 1.0 / load_.parameters().bin_interval,
-                                                         series[1].size() / load_.parameters().segments,
-                                                         frequencies.front(), drift_speed_));
+    r["dynamic_amplification"] = amplification(series[0]);
+    if (frequencies.empty())
+      return;
+    // one segment over the whole window: the finest resolution, which f1 / 10 needs
+    const analysis::LockInIndicator lock_in = analysis::lock_in_indicator(
+      load_.bin_means(0), series[1], 1.0 / load_.parameters().bin_interval, series[1].size(), frequencies.front(),
+      drift_speed_);
+    r["lock_in"] = lock_in.resolution > 0.0 ? to_json(lock_in)
+                                            : ordered_json{{"note", "the window is too short for a spectrum"}};
   }
 } // namespace floe::cases

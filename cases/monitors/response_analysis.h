@@ -3,10 +3,11 @@
 // (cases.md section 3): at every structural step in the window, the drift-direction (x)
 // displacement and velocity of the waterline probe and the displacement of the top probe
 // (ResponseProbes) go into the load analysis's bins. At the end it writes their statistics with
-// their batch-means uncertainties, their Welch spectra (response_spectrum.csv, with the
-// waterline's acceleration spectrum, (2 pi f)^2 times the velocity's), the response's dynamic
-// amplification, and the lock-in indicator of the load against the first natural frequency in
-// water, into the summary's "analysis" / "response".
+// their batch-means uncertainties, their Welch spectra (response_spectrum.csv, on the load
+// spectrum's frequencies, with the waterline's acceleration spectrum, (2 pi f)^2 times the
+// velocity's), the response's dynamic amplification, and the lock-in indicator of the load
+// against the first natural frequency in water (from one segment over the whole window, the
+// finest resolution), into the summary's "analysis" / "response".
 //
 // The dynamic amplification is the response's standard deviation over that of the quasi-static
 // response to the same load: std(u_x) / (std(F_x) / k), with k = mean(F_x) / mean(u_x) the
@@ -40,7 +41,7 @@ namespace floe::cases
 
     std::vector<double>    bin_means(int k) const;
     nlohmann::ordered_json spectra(const std::vector<std::vector<double>> &series);
-    nlohmann::ordered_json amplification(const analysis::SeriesStatistics &waterline_ux) const;
+    nlohmann::ordered_json amplification(const std::vector<double> &waterline_ux) const;
 
     const Simulation           &simulation_;
     const structure::Structure &structure_;

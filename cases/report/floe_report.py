@@ -13,16 +13,16 @@ of the study's results (cases.md section 2, physics.md section 8):
 report.md holds the run's facts, the statistics in the study's Table-4 form beside the study's
 values when the drift speed is one of the study's, the window, the frequencies, the ratios of
 horizontal to vertical force, a flexible structure's response and lock-in indicator, and the
-time split. Every number in it is read from the run's
+time split (its one number computed here: the waterline's acceleration in response.png, the
+derivative of the velocity series). Every number in it is read from the run's
 summary.json (the run's own analysis wrote it) or its scene.prm; the figures draw its CSV files.
 
 Given several folders it also writes, in the -o folder (default report/), across_runs.md with
 statistics_vs_speed.png (Fig. 15) and frequency_vs_speed.png, and across_runs.json. The numbers
 computed here are the slope k of the ice-load frequency against the drift speed, f = k v, fitted
-through the origin by weighted least squares, the waterline's acceleration (the derivative of
-its velocity series), and, where flexible runs have a rigid run at the same drift speed beside
-them, the load's dynamic amplification (the flexible run's Fx statistics over the rigid one's);
-lock_in.png then shows the lock-in indicator over the drift speed and load_spectra.png each
+through the origin by weighted least squares, and, where flexible runs have a rigid run at the
+same drift speed beside them, the load's dynamic amplification (the flexible run's Fx statistics
+over the rigid one's); lock_in.png then shows the lock-in indicator over the drift speed and load_spectra.png each
 flexible run's load spectrum beside its rigid twin's.
 
 Needs numpy and matplotlib: run it with Debian's /usr/bin/python3.
@@ -387,6 +387,7 @@ def plot_cracks(run, path):
 
 
 def response_window(ax, run):
+    """Shades the run's analysis window on ax."""
     start, end = run.window.get("start_s"), run.window.get("end_s")
     if start is not None and end is not None and start < end:
         ax.axvspan(start, end, color="tab:green", alpha=0.12, label="analysis window")
@@ -428,6 +429,7 @@ def plot_response(run, path):
 
 
 def normalised(psd, shown):
+    """psd over its peak within the shown frequencies (unchanged where it has none)."""
     peak = psd[shown].max() if np.any(shown) else 0.0
     return psd / peak if peak > 0 else psd
 
@@ -437,6 +439,7 @@ def plot_response_spectrum(run, path):
     the structure's natural frequencies and the load's dominant frequency."""
     response, load = run.csv("response_spectrum.csv"), run.csv("spectrum.csv")
     lock_in = get(run.summary, "analysis", "response", "lock_in")
+    lock_in = lock_in if get(lock_in, "natural_frequency_Hz") is not None else None
     if response is None or response["f_Hz"].size < 3:
         return None
     f = response["f_Hz"]
@@ -657,8 +660,10 @@ def response_section(run):
                  f"({amplification['definition']}; k = {number(amplification['quasi_static_stiffness_N_per_m'], 3)} N/m).")
     elif amplification.get("note"):
         text += f"\n\nDynamic amplification: {amplification['note']}."
-    lock_in = response.get("lock_in")
-    if lock_in:
+    lock_in = response.get("lock_in") or {}
+    if lock_in.get("note"):
+        text += f"\n\nNo lock-in indicator: {lock_in['note']}."
+    elif lock_in:
         rows = [("first natural frequency in water, f1", f"{number(lock_in['natural_frequency_Hz'])} Hz"),
                 ("the band that counts as f1", f"± {number(lock_in['band_half_width_Hz'], 3)} Hz (a tenth of f1, or "
                  f"the resolution, {number(lock_in['resolution_Hz'], 3)} Hz, where coarser)"),
@@ -667,6 +672,8 @@ def response_section(run):
                 ("share of the load's variance at f1", number(lock_in["load_share_at_natural_frequency"], 3)),
                 ("share of the response's variance at f1", number(lock_in["response_share_at_natural_frequency"], 3)),
                 ("peak waterline velocity / drift speed", number(lock_in["peak_velocity_over_drift_speed"], 3)),
+                ("resolved (the resolution no coarser than f1 / 10)", "yes" if lock_in.get("resolved") else
+                 "**no**: the window is too short to tell f1 from its neighbours, and a capture says little"),
                 ("load captured by f1", "yes" if lock_in["captured"] else "no"),
                 ("locked in (captured, and half the response at f1)", "**yes**" if lock_in["locked"] else "no")]
         text += "\n\n" + table(("lock-in indicator", ""), rows)
@@ -785,6 +792,7 @@ def fit_text(label, fit):
 
 
 def is_flexible(run):
+    """Whether the run's structure moved with the ice (elastic or modal)."""
     return get(run.summary, "structure", "mode") in ("elastic", "modal")
 
 
@@ -808,17 +816,19 @@ def amplification(flexible, rigid, statistic):
 
 
 def lock_in_table(pairs):
+    """The lock-in indicator and the load's amplification of each (flexible, rigid twin) pair."""
     rows = []
     for run, rigid in pairs:
         lock_in = get(run.summary, "analysis", "response", "lock_in") or {}
         rows.append([run.name, number(run.drift_speed), number(lock_in.get("natural_frequency_Hz")),
-                     number(lock_in.get("load_frequency_Hz")), estimate(rigid.dominant_frequency()) if rigid else "–",
+                     number(lock_in.get("load_frequency_Hz")), number(lock_in.get("resolution_Hz"), 2),
+                     estimate(rigid.dominant_frequency()) if rigid else "–",
                      number(lock_in.get("response_share_at_natural_frequency"), 3),
                      number(lock_in.get("peak_velocity_over_drift_speed"), 3),
                      "yes" if lock_in.get("captured") else "no", "**yes**" if lock_in.get("locked") else "no",
                      number(get(run.summary, "analysis", "response", "dynamic_amplification", "response"), 3),
                      estimate(amplification(run, rigid, "std")), estimate(amplification(run, rigid, "mean"))])
-    header = ["flexible run", "v [m/s]", "f1 [Hz]", "load f [Hz]", "rigid twin's load f [Hz]",
+    header = ["flexible run", "v [m/s]", "f1 [Hz]", "load f [Hz]", "its resolution [Hz]", "rigid twin's load f [Hz]",
               "response share at f1", "peak v / drift v", "captured", "locked", "response amplification",
               "Fx std / rigid's", "Fx mean / rigid's"]
     return table(header, rows)
@@ -830,6 +840,7 @@ def plot_lock_in(pairs, folder):
     fig, axes = plt.subplots(1, 3, figsize=(13, 4.5))
     v = np.array([r.drift_speed for r, _ in pairs])
     lock = [get(r.summary, "analysis", "response", "lock_in") or {} for r, _ in pairs]
+    lock = [x if x.get("natural_frequency_Hz") is not None else {} for x in lock]
     f1 = np.array([x.get("natural_frequency_Hz", np.nan) for x in lock])
     band = np.array([x.get("band_half_width_Hz", np.nan) for x in lock])
     axes[0].errorbar(v, [x.get("load_frequency_Hz", np.nan) for x in lock],
@@ -921,8 +932,9 @@ def write_across_runs(runs, folder):
         sections += [
             "## Ice-load frequency against drift speed",
             "The slope k of f = k v, fitted through the origin by weighted least squares (weights 1/sigma², "
-            "its standard error 1/sqrt(sum v²/sigma²)); the one number this script computes, the rest are read "
-            "from each run's summary.json. The spectral frequency's sigma is half its resolution.",
+            "its standard error 1/sqrt(sum v²/sigma²)); with the load amplification of the lock-in table below, "
+            "the only numbers this script computes, the rest are read from each run's summary.json. The spectral "
+            "frequency's sigma is half its resolution.",
             "\n".join(fit_text(label, fit) for (label, *_), fit in zip(FREQUENCIES, fits)),
             "![frequency_vs_speed.png](frequency_vs_speed.png)\n\n*The dominant and the breaking-event frequency "
             "of Fx against drift speed, the fitted lines through the origin, and the model tests' and the study's "
@@ -940,6 +952,10 @@ def write_across_runs(runs, folder):
               "runs": [{"folder": r.folder, "drift_speed_m_per_s": r.drift_speed} for r in runs]}
     for key, fit in zip(("dominant_frequency", "breaking_events"), fits):
         result[key] = {"k_Hz_per_m_per_s": fit[0], "standard_error": fit[1], "runs": fit[2]} if fit else None
+    result["lock_in"] = [{"folder": r.folder, "rigid_twin": t.folder if t else None,
+                          "indicator": get(r.summary, "analysis", "response", "lock_in"),
+                          "Fx_std_over_rigid": amplification(r, t, "std"),
+                          "Fx_mean_over_rigid": amplification(r, t, "mean")} for r, t in rigid_twins(runs)]
     with open(os.path.join(folder, "across_runs.json"), "w", encoding="utf-8") as f:
         json.dump(result, f, indent=2)
 

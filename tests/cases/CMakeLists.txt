@@ -28,3 +28,6 @@ set_tests_properties(cases.AStiffHeavyFlexibleConeGivesTheRigidConesLoads PROPER
 add_test(NAME cases.ARunDoneWritesItsFinalState
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/final_state.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
 set_tests_properties(cases.ARunDoneWritesItsFinalState PROPERTIES LABELS fast TIMEOUT 600)
+add_test(NAME cases.TheReportOfAFlexibleRunAndItsRigidTwinRenders
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flexible_report.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
+set_tests_properties(cases.TheReportOfAFlexibleRunAndItsRigidTwinRenders PROPERTIES LABELS fast TIMEOUT 600)

@@ -3,7 +3,8 @@
 # with its rigid cone and with a modal cone a thousand times stiffer and ten times denser than
 # steel (f1 ten times the steel cone's, its displacements a thousandth) gives the same load
 # statistics within their uncertainty: the mean and std of Fx and the mean of Fz agree within
-# twice the combined batch-means error of the two runs.
+# three times the combined batch-means error of the two runs (at twice, three statistics of two
+# chaotic runs would fail about one change in eight by chance alone).
 #   stiff_structure_is_rigid.sh FLOE SCENE
 set -uo pipefail
 floe=$1
@@ -19,7 +20,7 @@ for statistic in Fx.mean Fx.std Fz.mean; do
   read -r a ea < <(jq -r ".forces.$statistic | \"\(.value) \(.uncertainty)\"" "$work/rigid/summary.json")
   read -r b eb < <(jq -r ".forces.$statistic | \"\(.value) \(.uncertainty)\"" "$work/stiff/summary.json")
   verdict=$(awk -v a="$a" -v ea="$ea" -v b="$b" -v eb="$eb" \
-    'BEGIN { d = a - b; s = sqrt(ea * ea + eb * eb); printf "%s %.2f", (d * d <= 4 * s * s && s > 0) ? "ok" : "FAIL", (s > 0 ? d / s : 0) }')
+    'BEGIN { d = a - b; s = sqrt(ea * ea + eb * eb); printf "%s %.2f", (d * d <= 9 * s * s && s > 0) ? "ok" : "FAIL", (s > 0 ? d / s : 0) }')
   echo "$statistic: rigid $a +- $ea, stiff modal $b +- $eb: $verdict sigma"
   [[ $verdict == ok* ]] || failed=1
 done

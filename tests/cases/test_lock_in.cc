@@ -66,6 +66,7 @@ TEST(LockInIndicator, TeethAtTheNaturalFrequencyAreCapturedAndLocked)
   const LockInIndicator r = lock_in_indicator(s.load, s.velocity, rate, segment, f1, 0.2);
   EXPECT_NEAR(r.resolution, 0.125, 1e-12);
   EXPECT_NEAR(r.band_half_width, 0.16, 1e-12);
+  EXPECT_TRUE(r.resolved);
   EXPECT_NEAR(r.load_frequency, f1, 0.05);
   EXPECT_NEAR(r.response_frequency, f1, 0.05);
   EXPECT_GT(r.response_share, 0.9);
@@ -90,10 +91,21 @@ TEST(LockInIndicator, TeethAwayFromTheNaturalFrequencyAreNeitherCapturedNorLocke
   EXPECT_LT(r.response_share, 0.2); // the teeth's jitter rings it at f1 a little
 }
 
+TEST(LockInIndicator, SegmentsTooShortForTheNaturalFrequencyWidenTheBandAndAreNotResolved)
+{
+  // 1 s segments: a 1 Hz resolution, coarser than f1 / 10, so the band is the resolution
+  const Signals         s = structure_under_teeth(f1, 1);
+  const LockInIndicator r = lock_in_indicator(s.load, s.velocity, rate, static_cast<std::size_t>(rate), f1, 0.2);
+  EXPECT_NEAR(r.resolution, 1.0, 1e-12);
+  EXPECT_NEAR(r.band_half_width, 1.0, 1e-12);
+  EXPECT_FALSE(r.resolved);
+}
+
 TEST(LockInIndicator, SeriesTooShortForASpectrumGiveNoIndicator)
 {
   const LockInIndicator r = lock_in_indicator({1.0, 2.0}, {0.1, 0.2}, rate, segment, f1, 0.2);
   EXPECT_EQ(r.resolution, 0.0);
+  EXPECT_FALSE(r.resolved);
   EXPECT_FALSE(r.captured);
   EXPECT_FALSE(r.locked);
 }

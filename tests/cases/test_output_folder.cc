@@ -1,15 +1,19 @@
 // The output folder of a new run: a new or empty folder is taken; one holding an earlier run's
-// results is refused, naming them and the way out, unless overwriting, which clears it; a folder
-// of other files, or a file, is refused either way and left as it was.
+// results is refused, naming them and the way out, unless overwriting, when it is cleared; a
+// folder holding anything a run does not write, or a file, is refused either way and left as it
+// was.
 #include "cases/output_folder.h"
 #include "dem/input_error.h"
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <string>
 
-using floe::cases::prepare_output_folder;
+using floe::cases::clear_output_folder;
+using floe::cases::output_folder_to_clear;
 namespace fs = std::filesystem;
 
 namespace
@@ -27,11 +31,18 @@ namespace
     }
     void TearDown() override { fs::remove_all(root_); }
     void write(const fs::path &file) { std::ofstream(file) << "x\n"; }
-    std::string refusal(const fs::path &folder, const bool overwrite)
+    void write_a_run()
+    {
+      write(root_ / "scene.prm"), write(root_ / "summary.json"), write(root_ / "particles.pvd");
+      fs::create_directories(root_ / "particles");
+      write(root_ / "particles" / "particles_000001.vtp");
+    }
+    /// The message of the refusal of root_ / @p name, or "" when it is taken.
+    std::string refusal(const bool overwrite, const std::string &name = "")
     {
       try
         {
-          prepare_output_folder(folder, overwrite);
+          output_folder_to_clear(name.empty() ? root_ : root_ / name, overwrite);
         }
       catch (const floe::dem::InputError &e)
         {
@@ -43,31 +54,34 @@ namespace
   };
 } // namespace
 
-TEST_F(OutputFolder, ANewOrEmptyFolderIsTaken)
+TEST_F(OutputFolder, ANewOrEmptyFolderIsTakenWithNothingToClear)
 {
-  EXPECT_NO_THROW(prepare_output_folder(root_ / "new", false));
-  EXPECT_NO_THROW(prepare_output_folder(root_, false));
+  EXPECT_FALSE(output_folder_to_clear(root_ / "new", false));
+  EXPECT_FALSE(output_folder_to_clear(root_, false));
 }
 
 TEST_F(OutputFolder, AnEarlierRunIsRefusedNamingItsFilesAndClearedOnlyWhenOverwriting)
 {
-  write(root_ / "scene.prm"), write(root_ / "summary.json");
-  fs::create_directories(root_ / "particles");
-  write(root_ / "particles" / "particles_000001.vtp");
-  const std::string message = refusal(root_, false);
+  write_a_run();
+  const std::string message = refusal(false);
   EXPECT_NE(message.find("scene.prm, summary.json"), std::string::npos) << message;
   EXPECT_NE(message.find("--restart"), std::string::npos) << message;
   EXPECT_NE(message.find("--overwrite"), std::string::npos) << message;
   EXPECT_TRUE(fs::exists(root_ / "scene.prm"));
-  EXPECT_EQ(refusal(root_, true), "");
+  EXPECT_TRUE(output_folder_to_clear(root_, true));
+  EXPECT_TRUE(fs::exists(root_ / "scene.prm")); // cleared only when asked to, after the run is built
+  clear_output_folder(root_);
   EXPECT_TRUE(fs::is_directory(root_));
   EXPECT_TRUE(fs::is_empty(root_));
 }
 
-TEST_F(OutputFolder, OtherFilesOrAFileAreRefusedEvenWhenOverwritingAndKept)
+TEST_F(OutputFolder, WhatNoRunWritesOrAFileAreRefusedEvenWhenOverwritingAndKept)
 {
   write(root_ / "notes.txt");
-  EXPECT_NE(refusal(root_, true).find("holds no run's results"), std::string::npos);
+  EXPECT_NE(refusal(true).find("holds what no run writes (notes.txt)"), std::string::npos) << refusal(true);
+  write_a_run();
+  EXPECT_NE(refusal(true).find("notes.txt"), std::string::npos) << refusal(true);
   EXPECT_TRUE(fs::exists(root_ / "notes.txt"));
-  EXPECT_NE(refusal(root_ / "notes.txt", true).find("is a file"), std::string::npos);
+  EXPECT_TRUE(fs::exists(root_ / "scene.prm"));
+  EXPECT_NE(refusal(true, "notes.txt").find("is a file"), std::string::npos);
 }
