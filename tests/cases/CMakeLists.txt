@@ -6,28 +6,23 @@ foreach(name cases_test_bending cases_test_long_bending cases_test_scene_reader)
     target_compile_definitions(${name} PRIVATE FLOE_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
   endif()
 endforeach()
+# An end-to-end test: SCRIPT (in this folder) run on the floe executable and the default scene,
+# with any further arguments; LABEL fast or long.
+function(floe_script_test name label script)
+  add_test(NAME cases.${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:floe>
+                                      ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm ${ARGN})
+  if(label STREQUAL "long")
+    set_tests_properties(cases.${name} PROPERTIES LABELS long TIMEOUT 1800)
+  else()
+    set_tests_properties(cases.${name} PROPERTIES LABELS fast TIMEOUT 600)
+  endif()
+endfunction()
 foreach(mode elastic rigid)
-  add_test(NAME cases.RestartedRunMatchesTheUninterruptedOne.${mode}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm
-                   ${mode})
-  set_tests_properties(cases.RestartedRunMatchesTheUninterruptedOne.${mode} PROPERTIES LABELS fast TIMEOUT 600)
+  floe_script_test(RestartedRunMatchesTheUninterruptedOne.${mode} fast restart.sh ${mode})
 endforeach()
-add_test(NAME cases.TheReportRendersFromAShortRun
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_renders.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm
-                 --set "Run/end time=0.12")
-set_tests_properties(cases.TheReportRendersFromAShortRun PROPERTIES LABELS fast TIMEOUT 600)
-add_test(NAME cases.TheSweepTablesEachMembersSummary
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
-set_tests_properties(cases.TheSweepTablesEachMembersSummary PROPERTIES LABELS fast TIMEOUT 600)
-add_test(NAME cases.DefaultSceneBreaksTheIceWithCroasdaleLoads
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/default_scene_loads.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
-set_tests_properties(cases.DefaultSceneBreaksTheIceWithCroasdaleLoads PROPERTIES LABELS long TIMEOUT 1800)
-add_test(NAME cases.AStiffHeavyFlexibleConeGivesTheRigidConesLoads
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stiff_structure_is_rigid.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
-set_tests_properties(cases.AStiffHeavyFlexibleConeGivesTheRigidConesLoads PROPERTIES LABELS long TIMEOUT 1800)
-add_test(NAME cases.ARunDoneWritesItsFinalState
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/final_state.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
-set_tests_properties(cases.ARunDoneWritesItsFinalState PROPERTIES LABELS fast TIMEOUT 600)
-add_test(NAME cases.TheReportOfAFlexibleRunAndItsRigidTwinRenders
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flexible_report.sh $<TARGET_FILE:floe> ${PROJECT_SOURCE_DIR}/cases/demo_cone.prm)
-set_tests_properties(cases.TheReportOfAFlexibleRunAndItsRigidTwinRenders PROPERTIES LABELS fast TIMEOUT 600)
+floe_script_test(TheReportRendersFromAShortRun fast report_renders.sh --set "Run/end time=0.12")
+floe_script_test(TheSweepTablesEachMembersSummary fast sweep.sh)
+floe_script_test(ARunDoneWritesItsFinalState fast final_state.sh)
+floe_script_test(TheReportOfAFlexibleRunAndItsRigidTwinRenders fast flexible_report.sh)
+floe_script_test(DefaultSceneBreaksTheIceWithCroasdaleLoads long default_scene_loads.sh)
+floe_script_test(AStiffHeavyFlexibleConeGivesTheRigidConesLoads long stiff_structure_is_rigid.sh)
