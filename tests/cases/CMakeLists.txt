@@ -26,3 +26,6 @@ floe_script_test(ARunDoneWritesItsFinalState fast final_state.sh)
 floe_script_test(TheReportOfAFlexibleRunAndItsRigidTwinRenders fast flexible_report.sh)
 floe_script_test(DefaultSceneBreaksTheIceWithCroasdaleLoads long default_scene_loads.sh)
 floe_script_test(AStiffHeavyFlexibleConeGivesTheRigidConesLoads long stiff_structure_is_rigid.sh)
+add_test(NAME cases.TheLoadPeriodOfASawToothIsItsPeriod
+         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_load_period.py ${PROJECT_SOURCE_DIR}/cases/report/load_period.py)
+set_tests_properties(cases.TheLoadPeriodOfASawToothIsItsPeriod PROPERTIES LABELS fast TIMEOUT 120)
