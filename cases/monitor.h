@@ -33,6 +33,14 @@ namespace floe::cases
     virtual void finish(nlohmann::ordered_json &) {}
   };
 
+  /// Whether the @p summary that finish() is given is that of a run done (not interrupted, not
+  /// unstable, nor a summary without a status).
+  inline bool
+  run_done(const nlohmann::ordered_json &summary)
+  {
+    return summary.is_object() && summary.value("status", "") == "done";
+  }
+
   /// The simulated times at which a monitor acts: every period [s], the first at @p first [s],
   /// each at the step nearest to it (within half of @p step [s], the DEM's time step; to a
   /// picosecond of rounding where no step is given). Its next time goes through the checkpoint

@@ -86,7 +86,7 @@ namespace floe::cases
         rows_->flush();
       }
     const dem::System &system = *simulation_.system;
-    if (summary.value("status", "") == "done" && !frame_times_.at_last(system.time()))
+    if (run_done(summary) && !frame_times_.at_last(system.time()))
       frames_.write_cracks(system.time(), system.broken_bonds());
     std::size_t n_shear = 0;
     for (const dem::BrokenBond &c : simulation_.system->broken_bonds())

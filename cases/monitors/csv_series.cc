@@ -27,7 +27,7 @@ namespace floe::cases
   void
   CsvSeries::finish(nlohmann::ordered_json &summary)
   {
-    if (writer_ && summary.value("status", "") == "done" && !times_.at_last(simulation_.system->time()))
+    if (writer_ && run_done(summary) && !times_.at_last(simulation_.system->time()))
       writer_->write_row(row());
     flush();
   }

@@ -50,7 +50,7 @@ namespace floe::cases
   void
   VtkFrames::finish(nlohmann::ordered_json &summary)
   {
-    if (summary.value("status", "") == "done" && !times_.at_last(simulation_.system->time()))
+    if (run_done(summary) && !times_.at_last(simulation_.system->time()))
       write_frame();
   }
 
