@@ -250,4 +250,14 @@ namespace floe::cases
            0.5 * ice.width + domain_margin, cone.height_above_waterline + domain_margin)};
     return parameters;
   }
+
+  DroppedParticles
+  dropped_particles(const dem::System &system)
+  {
+    DroppedParticles dropped;
+    dropped.cleared_downstream = system.n_dropped_through(dem::BoxFace::upper_x);
+    dropped.cleared_below      = system.n_dropped_through(dem::BoxFace::lower_z);
+    dropped.lost = system.n_dropped_particles() - dropped.cleared_downstream - dropped.cleared_below;
+    return dropped;
+  }
 } // namespace floe::cases

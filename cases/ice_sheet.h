@@ -2,7 +2,7 @@
 // The ice of a scene as the DEM sees it at t = 0: the HCP sheet placed in front of the structure
 // and set drifting, what holds it (the pusher strip or the inflow boundary at its back, the
 // walls or driven strips at its sides), and the DEM's integration settings that follow from it
-// (the box outside which a particle is lost, the impact speed the Hertz time-step limit must
+// (the box outside which a particle is dropped, and why it was, the impact speed the Hertz time-step limit must
 // allow for).
 #include "cases/parameters/ice_parameters.h"
 #include "cases/parameters/run_parameters.h"
@@ -44,4 +44,15 @@ namespace floe::cases
   /// rubble has left the structure's reach), the cone's depth and height, with a margin.
   dem::SystemParameters ice_system_parameters(const RunParameters &run, const IceParameters &ice,
                                               const structure::ConeGeometry &cone);
+
+  /// The particles that domain has dropped, by why: rubble (or the sheet passing beside the
+  /// cone) cleared downstream, or sunk below the shaft, both the boundary doing its work; and the
+  /// rest, lost through the sides, the upstream end or the top, which a sound run does not do.
+  struct DroppedParticles
+  {
+    std::size_t cleared_downstream = 0;
+    std::size_t cleared_below      = 0;
+    std::size_t lost               = 0;
+  };
+  DroppedParticles dropped_particles(const dem::System &system);
 } // namespace floe::cases

@@ -5,6 +5,7 @@
 #include "dem/input_error.h"
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <iterator>
 #include <sstream>
@@ -36,6 +37,21 @@ namespace floe::dem
       return kinds[wall.index()];
     }
   } // namespace
+
+  BoxFace
+  DomainBox::face_left(const Vec3 &x) const
+  {
+    std::size_t face      = 0;
+    double      farthest  = -std::numeric_limits<double>::infinity();
+    for (std::size_t axis = 0; axis < 3; ++axis)
+      for (const auto &[side, beyond] : {std::pair{0, lower[axis] - x[axis]}, std::pair{1, x[axis] - upper[axis]}})
+        if (beyond > farthest)
+          {
+            farthest = beyond;
+            face     = 2 * axis + side;
+          }
+    return static_cast<BoxFace>(face);
+  }
 
   void
   SystemParameters::check() const
@@ -283,6 +299,12 @@ namespace floe::dem
       half_kick(p, i, half_dt);
   }
 
+  std::size_t
+  System::n_dropped_particles() const
+  {
+    return std::accumulate(n_dropped_.begin(), n_dropped_.end(), std::size_t(0));
+  }
+
   bool
   System::needs_rebuild() const
   {
@@ -307,10 +329,10 @@ namespace floe::dem
     std::vector<bool> keep(particles_.size(), true);
     if (parameters_.domain)
       for (std::size_t i = 0; i < particles_.size(); ++i)
-        keep[i] = parameters_.domain->contains(particles_.position[i]);
+        if (keep[i] = parameters_.domain->contains(particles_.position[i]); !keep[i])
+          ++n_dropped_[static_cast<std::size_t>(parameters_.domain->face_left(particles_.position[i]))];
 
     const std::vector<std::uint32_t> new_to_old = neighbours_.sort_order(particles_, skin_, keep);
-    n_lost_ += particles_.size() - new_to_old.size();
     std::vector<std::uint32_t> old_to_new(particles_.size(), invalid_slot);
     for (std::uint32_t k = 0; k < new_to_old.size(); ++k)
       old_to_new[new_to_old[k]] = k;
@@ -533,7 +555,7 @@ namespace floe::dem
       archive(time_);
       archive(n_steps_);
       archive(n_particle_steps_);
-      archive(n_lost_);
+      archive(n_dropped_);
       archive(n_rebuilds_);
       archive(n_added_);
       archive(n_bonds_added_);
@@ -562,7 +584,7 @@ namespace floe::dem
   void
   System::archive_scene(StateArchive &archive)
   {
-    archive.same<std::uint64_t>(particles_.size() + n_lost_ - n_added_, "the number of particles at the start");
+    archive.same<std::uint64_t>(particles_.size() + n_dropped_particles() - n_added_, "the number of particles at the start");
     archive.same<std::uint64_t>(n_bonds_initial_, "the number of bonds formed");
     archive.same<std::uint64_t>(materials_.n_materials(), "the number of materials");
     archive.same(materials_.contact_law(), "the contact law");

@@ -28,7 +28,12 @@ namespace floe::dem
 {
   class StateArchive;
 
-  /// An axis-aligned box; particles whose centre leaves it are dropped and counted.
+  /// The six faces of a DomainBox, in the order of the counts System keeps.
+  enum class BoxFace : std::size_t { lower_x, upper_x, lower_y, upper_y, lower_z, upper_z };
+  inline constexpr std::size_t n_box_faces = 6;
+
+  /// An axis-aligned box; particles whose centre leaves it are dropped and counted by the face
+  /// they left through, so that a scene can tell rubble cleared downstream from ice flung out.
   struct DomainBox
   {
     Vec3 lower; ///< [m]
@@ -37,6 +42,8 @@ namespace floe::dem
     {
       return (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all();
     }
+    /// The face a centre outside the box has left through: the one it lies farthest beyond.
+    BoxFace face_left(const Vec3 &x) const;
   };
 
   /// Scene-level settings of the integration (SI units).
@@ -134,7 +141,9 @@ namespace floe::dem
     /// The particles advanced, summed over the steps: a run's work, whose particle count may
     /// change (an inflow feeds, rubble leaves).
     std::uint64_t n_particle_steps() const { return n_particle_steps_; }
-    std::size_t   n_lost_particles() const { return n_lost_; }
+    /// Particles dropped on leaving the domain, in all and through one face.
+    std::size_t   n_dropped_particles() const;
+    std::size_t   n_dropped_through(const BoxFace face) const { return n_dropped_[static_cast<std::size_t>(face)]; }
     std::size_t   n_rebuilds() const { return n_rebuilds_; }
     std::size_t   n_bonds_initial() const { return n_bonds_initial_; }
     std::size_t   n_particles_added() const { return n_added_; }       ///< by add_particles()
@@ -200,7 +209,8 @@ namespace floe::dem
     double        max_displacement_squared_ = 0.0;
     std::uint64_t n_steps_   = 0;
     std::uint64_t n_particle_steps_ = 0;
-    std::size_t   n_lost_    = 0;
+    std::array<std::size_t, n_box_faces> n_dropped_{}; ///< by BoxFace
+
     std::size_t   n_rebuilds_ = 0;
     std::size_t   n_bonds_initial_ = 0;
     std::size_t   n_added_ = 0;

@@ -1,5 +1,7 @@
 #include "cases/monitors/progress.h"
 
+#include "cases/ice_sheet.h"
+
 #include <cstdio>
 #include <string>
 
@@ -37,10 +39,12 @@ namespace floe::cases
     // The inflow's refused bonds only where there are any: a sheet whose back has broken up.
     const std::string refused =
       system.n_bonds_refused() > 0 ? ", inflow bonds refused " + std::to_string(system.n_bonds_refused()) : "";
-    std::printf("t = %.4f s (%.1f %%), step %llu, %.3g particle-steps/s, broken bonds %zu, lost %zu%s, about %.0f s "
-                "left\n",
+    const DroppedParticles dropped = dropped_particles(system);
+    std::printf("t = %.4f s (%.1f %%), step %llu, %.3g particle-steps/s, broken bonds %zu, cleared %zu, lost %zu%s, "
+                "about %.0f s left\n",
                 system.time(), 100 * system.time() / end_time_, static_cast<unsigned long long>(system.n_steps()),
-                rate, system.broken_bonds().size(), system.n_lost_particles(), refused.c_str(),
+                rate, system.broken_bonds().size(), dropped.cleared_downstream + dropped.cleared_below, dropped.lost,
+                refused.c_str(),
                 (end_time_ - system.time()) / system.time_step() * n / rate);
     std::fflush(stdout);
   }

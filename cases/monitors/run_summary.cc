@@ -1,5 +1,7 @@
 #include "cases/monitors/run_summary.h"
 
+#include "cases/ice_sheet.h"
+
 #include <deal.II/base/config.h>
 
 #include <cstdio>
@@ -39,7 +41,9 @@ namespace floe::cases
     summary["simulated_time"]            = system.time();
     summary["wall_seconds"]              = wall;
     summary["particle_steps_per_second"] = static_cast<double>(system.n_particle_steps()) / wall;
-    summary["lost_particles"]            = system.n_lost_particles();
+    const DroppedParticles dropped       = dropped_particles(system);
+    summary["particles_cleared"]         = {{"downstream", dropped.cleared_downstream}, {"below", dropped.cleared_below}};
+    summary["lost_particles"]            = dropped.lost;
     summary["energy"]                    = energy();
     summary["structure"]                 = structure();
     ordered_json split{{"dem", 0.0}, {"mapping", 0.0}, {"structure", 0.0}, {"output", 0.0}};
@@ -122,10 +126,12 @@ namespace floe::cases
   {
     const auto number = [&](const ordered_json &j, const char *key) { return j.value(key, 0.0); };
     const auto count  = [&](const char *key) { return summary.value(key, std::size_t(0)); };
+    const ordered_json &cleared = summary.at("particles_cleared");
     std::printf("%s: %llu steps, %.4g s simulated in %.1f s wall (%.3g particle-steps/s); %zu bonds broken, %zu "
-                "particles lost; output in %s\n",
+                "particles cleared downstream and %zu below, %zu lost; output in %s\n",
                 status.c_str(), static_cast<unsigned long long>(count("steps")), number(summary, "simulated_time"),
                 number(summary, "wall_seconds"), number(summary, "particle_steps_per_second"), count("bonds_broken"),
+                cleared.value("downstream", std::size_t(0)), cleared.value("below", std::size_t(0)),
                 count("lost_particles"), folder.c_str());
     print_loads(summary);
     const ordered_json &t = summary.at("time_split_s");

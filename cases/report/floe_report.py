@@ -513,7 +513,9 @@ def facts_section(run):
         ("wall time", f"{number(s.get('wall_seconds'))} s"),
         ("throughput", f"{number(s.get('particle_steps_per_second'), 3)} particle-steps/s"),
         ("threads", threads if threads is not None else "–"),
-        ("lost particles", number(s.get("lost_particles"))),
+        ("particles cleared (downstream, below the shaft)",
+         f"{number(get(s, 'particles_cleared', 'downstream'))}, {number(get(s, 'particles_cleared', 'below'))}"),
+        ("particles lost (through the sides, the upstream end or the top)", number(s.get("lost_particles"))),
     ]
     text = "## The run\n\n" + table(("", ""), rows)
     if s.get("sign_convention"):

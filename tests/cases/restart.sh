@@ -55,7 +55,7 @@ for file in "${files[@]}"; do
     failed=1
   fi
 done
-for key in particles bonds_broken steps particle_steps lost_particles particles_fed bonds_fed bonds_refused cracks; do
+for key in particles bonds_broken steps particle_steps lost_particles particles_cleared particles_fed bonds_fed bonds_refused cracks; do
   a=$(jq -c ".$key" "$work/whole/summary.json"); b=$(jq -c ".$key" "$work/killed/summary.json")
   [ "$a" == "$b" ] || { echo "summary $key: $a vs $b"; failed=1; }
 done

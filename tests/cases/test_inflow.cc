@@ -327,7 +327,9 @@ TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
   EXPECT_GE(inflow.n_fed(system), 3 * window / d - 1);
   EXPECT_GE(low + 2 * batch, n0);
   EXPECT_LE(high, n0 + 2 * batch);
-  EXPECT_GT(system.n_lost_particles(), n0); // the first sheet has gone
+  // The first sheet has gone, cleared downstream past the cone, none through another face.
+  EXPECT_GT(system.n_dropped_through(dem::BoxFace::upper_x), n0);
+  EXPECT_EQ(system.n_dropped_particles(), system.n_dropped_through(dem::BoxFace::upper_x));
   EXPECT_EQ(system.n_particle_steps(), particle_steps);
   EXPECT_TRUE(system.broken_bonds().empty());
   double worst_speed = 0.0, back = HUGE_VAL;
@@ -364,7 +366,8 @@ TEST(Inflow, ARestartGoesOnFeedingAsTheUninterruptedRun)
   run_to(restarted, inflow_of(ice), end);
   ASSERT_EQ(restarted.particles().size(), whole.particles().size());
   EXPECT_EQ(restarted.n_particles_added(), whole.n_particles_added());
-  EXPECT_EQ(restarted.n_lost_particles(), whole.n_lost_particles());
+  for (std::size_t face = 0; face < dem::n_box_faces; ++face)
+    EXPECT_EQ(restarted.n_dropped_through(dem::BoxFace(face)), whole.n_dropped_through(dem::BoxFace(face)));
   std::size_t driven = 0;
   for (std::size_t i = 0; i < whole.particles().size(); ++i)
     {

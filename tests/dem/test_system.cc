@@ -289,3 +289,36 @@ TEST(System, AnUnstableRunNamesItsFirstNonFiniteParticleAndItsBonds)
         << message;
     }
 }
+
+// Particles leaving the domain are counted by the face they cross: six spheres flying apart from
+// the box's centre, one towards each face (one of them also drifting sideways, less than it flies
+// out), leave through their own faces, and the others stay.
+TEST(System, ParticlesLeavingTheDomainAreCountedByTheFaceTheyCross)
+{
+  ParticleStore p;
+  const double  speed = 1.0; // [m/s]
+  for (std::size_t face = 0; face < n_box_faces; ++face)
+    {
+      Vec3 velocity = Vec3::Zero();
+      velocity[face / 2] = face % 2 == 0 ? -speed : speed;
+      if (face == static_cast<std::size_t>(BoxFace::upper_z))
+        velocity.x() = 0.1 * speed;
+      p.add(Vec3(0, 0, 0) + velocity.normalized() * 0.05, radius, density, 0, velocity);
+    }
+  p.add(Vec3(0.0, 0.0, 0.0), radius, density, 0, Vec3::Zero()); // stays at the centre
+  SystemParameters parameters;
+  parameters.gravity   = Vec3::Zero();
+  parameters.time_step = 1.0e-5;
+  parameters.domain    = DomainBox{Vec3(-0.1, -0.2, -0.3), Vec3(0.1, 0.2, 0.3)};
+  System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
+  system.initialize();
+  while (system.time() < 0.5)
+    system.step();
+  system.step(); // one more rebuild check past the last exit
+  EXPECT_EQ(system.particles().size(), 1u);
+  EXPECT_EQ(system.n_dropped_particles(), n_box_faces);
+  for (std::size_t face = 0; face < n_box_faces; ++face)
+    EXPECT_EQ(system.n_dropped_through(BoxFace(face)), 1u) << "face " << face;
+  EXPECT_EQ(parameters.domain->face_left(Vec3(0.15, 0.0, 0.36)), BoxFace::upper_z); // 0.06 beyond it, 0.05 beyond +x
+  EXPECT_EQ(parameters.domain->face_left(Vec3(-0.25, 0.21, 0.0)), BoxFace::lower_x);
+}
