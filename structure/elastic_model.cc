@@ -69,18 +69,46 @@ namespace floe::structure
   void
   SurfaceInterpolation::add_point_forces(const std::vector<Eigen::Vector3d> &forces, FeVector &f) const
   {
+    double *const to = f.begin(); // one process: the local entries are all of them
     for (std::size_t k = 0; k < n_points(); ++k)
       for (std::uint32_t e = offsets[k]; e < offsets[k + 1]; ++e)
-        f(dofs[e]) += values[e] * forces[k][components[e]];
+        for (unsigned int c = 0; c < 3; ++c)
+          to[node_dofs[e][c]] += values[e] * forces[k][c];
   }
 
   void
   SurfaceInterpolation::evaluate(const FeVector &u, std::vector<Eigen::Vector3d> &at_points) const
   {
-    at_points.assign(n_points(), Eigen::Vector3d::Zero());
+    evaluate_fields<1>({u.begin()}, {&at_points});
+  }
+
+  void
+  SurfaceInterpolation::evaluate(const FeVector &u, const FeVector &v, std::vector<Eigen::Vector3d> &u_at_points,
+                                 std::vector<Eigen::Vector3d> &v_at_points) const
+  {
+    evaluate_fields<2>({u.begin(), v.begin()}, {&u_at_points, &v_at_points});
+  }
+
+  template <std::size_t n_fields>
+  void
+  SurfaceInterpolation::evaluate_fields(const std::array<const double *, n_fields> &fields,
+                                        const std::array<std::vector<Eigen::Vector3d> *, n_fields> &at_points) const
+  {
+    for (std::vector<Eigen::Vector3d> *points : at_points)
+      points->resize(n_points());
     for (std::size_t k = 0; k < n_points(); ++k)
-      for (std::uint32_t e = offsets[k]; e < offsets[k + 1]; ++e)
-        at_points[k][components[e]] += values[e] * u(dofs[e]);
+      {
+        std::array<Eigen::Vector3d, n_fields> sums;
+        sums.fill(Eigen::Vector3d::Zero());
+        for (std::uint32_t e = offsets[k]; e < offsets[k + 1]; ++e)
+          {
+            const auto &d = node_dofs[e];
+            for (std::size_t i = 0; i < n_fields; ++i)
+              sums[i] += values[e] * Eigen::Vector3d(fields[i][d[0]], fields[i][d[1]], fields[i][d[2]]);
+          }
+        for (std::size_t i = 0; i < n_fields; ++i)
+          (*at_points[i])[k] = sums[i];
+      }
   }
 
   ElasticModel::ElasticModel(const Triangulation<3> &triangulation, const Mapping<3> &mapping,
@@ -248,20 +276,22 @@ namespace floe::structure
       cells.push_back(cell);
     SurfaceInterpolation p;
     std::vector<types::global_dof_index> dof_indices(fe_.n_dofs_per_cell());
+    const FiniteElement<3> &scalar = fe_.base_element(0);
     for (const SurfacePoint &point : points)
       {
         cells.at(point.active_cell)->get_dof_indices(dof_indices);
-        for (unsigned int i = 0; i < fe_.n_dofs_per_cell(); ++i)
+        for (unsigned int node = 0; node < scalar.n_dofs_per_cell(); ++node)
           {
-            const unsigned int component = fe_.system_to_component_index(i).first;
-            const double value = fe_.shape_value_component(i, point.reference, component);
+            const double value = scalar.shape_value(node, point.reference);
             if (std::abs(value) < 1e-14)
               continue;
-            p.dofs.push_back(dof_indices[i]);
-            p.components.push_back(static_cast<std::uint8_t>(component));
+            std::array<types::global_dof_index, 3> dofs;
+            for (unsigned int c = 0; c < 3; ++c)
+              dofs[c] = dof_indices[fe_.component_to_system_index(c, node)];
+            p.node_dofs.push_back(dofs);
             p.values.push_back(value);
           }
-        p.offsets.push_back(static_cast<std::uint32_t>(p.dofs.size()));
+        p.offsets.push_back(static_cast<std::uint32_t>(p.node_dofs.size()));
       }
     return p;
   }

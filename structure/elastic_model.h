@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -61,16 +62,26 @@ namespace floe::structure
   /// the total force and the total moment of the point forces exactly.
   struct SurfaceInterpolation
   {
-    std::vector<std::uint32_t>             offsets{0}; ///< entries of point k: [offsets[k], offsets[k+1])
-    std::vector<dealii::types::global_dof_index> dofs;
-    std::vector<std::uint8_t>              components; ///< 0, 1, 2: x, y, z
-    std::vector<double>                    values;     ///< shape-function value at the point
+    /// Nodes of point k: [offsets[k], offsets[k+1]); each node's x, y and z DoFs share the scalar
+    /// shape function's value at the point, so a node is one entry, not three.
+    std::vector<std::uint32_t>                                 offsets{0};
+    std::vector<std::array<dealii::types::global_dof_index, 3>> node_dofs; ///< x, y, z
+    std::vector<double>                                        values;    ///< shape-function value at the point
 
     std::size_t n_points() const { return offsets.size() - 1; }
     /// f += P^T F: adds the forces @p forces [N] at the points to the nodal load @p f.
     void add_point_forces(const std::vector<Eigen::Vector3d> &forces, FeVector &f) const;
     /// Motion at the points: @p at_points = P u.
     void evaluate(const FeVector &u, std::vector<Eigen::Vector3d> &at_points) const;
+    /// Two fields in one pass over the entries: @p u_at_points = P u, @p v_at_points = P v.
+    void evaluate(const FeVector &u, const FeVector &v, std::vector<Eigen::Vector3d> &u_at_points,
+                  std::vector<Eigen::Vector3d> &v_at_points) const;
+
+  private:
+    /// P x for each of @p fields (the local entries of FE vectors; one process: all of them).
+    template <std::size_t n_fields>
+    void evaluate_fields(const std::array<const double *, n_fields> &fields,
+                         const std::array<std::vector<Eigen::Vector3d> *, n_fields> &at_points) const;
   };
 
   class ElasticModel

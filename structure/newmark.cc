@@ -1,11 +1,82 @@
 #include "structure/newmark.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace floe::structure
 {
   using namespace dealii;
+
+  MassStiffnessProduct::MassStiffnessProduct(const TrilinosWrappers::SparseMatrix &mass,
+                                             const TrilinosWrappers::SparseMatrix &stiffness)
+  {
+    const auto n = mass.m();
+    if (stiffness.m() != n || stiffness.n_nonzero_elements() != mass.n_nonzero_elements())
+      throw std::logic_error("MassStiffnessProduct: M and K differ in size or pattern");
+    row_start_.reserve(n + 1);
+    row_start_.push_back(0);
+    diagonal_.assign(n, {0.0, 0.0});
+    double largest = 0.0;
+    for (unsigned int row = 0; row < n; ++row)
+      {
+        // Each end() copies the next row out of Trilinos: take them once per row.
+        const auto m_end = mass.end(row), k_end = stiffness.end(row);
+        for (auto m = mass.begin(row), k = stiffness.begin(row); m != m_end; ++m, ++k)
+          {
+            if (k == k_end || k->column() != m->column())
+              throw std::logic_error("MassStiffnessProduct: M and K differ in pattern in row " + std::to_string(row));
+            largest = std::max({largest, std::abs(m->value()), std::abs(k->value())});
+            if (m->column() == row)
+              diagonal_[row] = {m->value(), k->value()};
+            else if (m->column() > row)
+              {
+                column_.push_back(m->column());
+                value_.push_back({m->value(), k->value()});
+              }
+          }
+        row_start_.push_back(static_cast<std::uint32_t>(column_.size()));
+      }
+    // The lower triangle is taken to mirror the upper one: check it does, on a vector of
+    // pseudo-random entries in [-1, 1], against each matrix's own product (round-off of the
+    // order of a row's entries times 1e-16; an asymmetry shows at the order of the entries).
+    FeVector x(n), zero(n), fused(n), reference(n);
+    for (unsigned int i = 0; i < n; ++i)
+      x(i) = std::sin(1.0 + 12.9898 * i);
+    for (const auto &[matrix, name] : {std::pair{&mass, "M"}, std::pair{&stiffness, "K"}})
+      {
+        matrix->vmult(reference, x);
+        vmult(fused, matrix == &mass ? x : zero, matrix == &mass ? zero : x);
+        fused -= reference;
+        if (fused.linfty_norm() > 1e-10 * largest)
+          throw std::logic_error(std::string("MassStiffnessProduct: ") + name + " is not symmetric");
+      }
+  }
+
+  void
+  MassStiffnessProduct::vmult(FeVector &y, const FeVector &x_mass, const FeVector &x_stiffness) const
+  {
+    // One process: the local entries are all of them.
+    double *const       out = y.begin();
+    const double *const xm = x_mass.begin(), *const xk = x_stiffness.begin();
+    const std::size_t   n  = diagonal_.size();
+    for (std::size_t i = 0; i < n; ++i)
+      out[i] = diagonal_[i][0] * xm[i] + diagonal_[i][1] * xk[i];
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double xm_i = xm[i], xk_i = xk[i];
+        double       sum  = 0.0;
+        for (std::uint32_t e = row_start_[i]; e < row_start_[i + 1]; ++e)
+          {
+            const std::uint32_t j = column_[e];
+            const auto [m, k]     = value_[e];
+            sum += m * xm[j] + k * xk[j];
+            out[j] += m * xm_i + k * xk_i;
+          }
+        out[i] += sum;
+      }
+  }
 
   NewmarkIntegrator::NewmarkIntegrator(const ElasticModel &model, const double time_step,
                                        const double hht_alpha, const double mass_damping,
@@ -17,6 +88,7 @@ namespace floe::structure
     , gamma_(0.5 + hht_alpha)
     , mass_damping_(mass_damping)
     , stiffness_damping_(stiffness_damping)
+    , mass_and_stiffness_(model.mass_matrix(), model.stiffness_matrix())
   {
     // K_eff = M / (beta dt^2) + (1 - alpha) (gamma / (beta dt) C + K), C = a M + b K.
     const double c0 = 1.0 / (beta_ * dt_ * dt_), c3 = gamma_ / (beta_ * dt_);
@@ -67,8 +139,7 @@ namespace floe::structure
     y_stiffness_.equ(stiffness_damping_, w);
     y_stiffness_.add(-alpha_, u_);
 
-    model_.mass_matrix().vmult(rhs_, y_mass_);
-    model_.stiffness_matrix().vmult_add(rhs_, y_stiffness_);
+    mass_and_stiffness_.vmult(rhs_, y_mass_, y_stiffness_);
     rhs_.add(1.0 - alpha_, f_next, alpha_, f_);
     model_.constraints().set_zero(rhs_);
     solver_->solve(u_next_, rhs_);

@@ -3,16 +3,38 @@
 // method; alpha = 0 is Newmark's average acceleration (unconditionally stable, no numerical
 // damping: the free undamped system keeps its energy exactly), alpha in (0, 1/3] damps the
 // highest frequencies. C = a M + b K (Rayleigh). The time step is fixed, so the effective matrix
-// is constant: it is factorized once (sparse Cholesky) and every step costs two sparse products
-// and one pair of triangular solves.
+// is constant: it is factorized once (sparse Cholesky) and every step costs one fused product with
+// M and K (MassStiffnessProduct) and one pair of triangular solves.
 #include "structure/elastic_model.h"
 #include "structure/sparse_cholesky.h"
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
 namespace floe::structure
 {
+  /// y = M x_M + K x_K for the symmetric mass and stiffness matrices of one sparsity pattern, in
+  /// one pass over the upper triangle with both values side by side: a third of the memory two
+  /// separate products stream through, which is what bounds them. The integrator's right-hand
+  /// side, once a step.
+  class MassStiffnessProduct
+  {
+  public:
+    /// std::logic_error unless @p mass and @p stiffness share their pattern and are symmetric.
+    MassStiffnessProduct(const dealii::TrilinosWrappers::SparseMatrix &mass,
+                         const dealii::TrilinosWrappers::SparseMatrix &stiffness);
+
+    void vmult(FeVector &y, const FeVector &x_mass, const FeVector &x_stiffness) const;
+
+  private:
+    std::vector<std::uint32_t>         row_start_; ///< of the entries right of the diagonal
+    std::vector<std::uint32_t>         column_;
+    std::vector<std::array<double, 2>> value_;    ///< (M_ij, K_ij), j > i
+    std::vector<std::array<double, 2>> diagonal_; ///< (M_ii, K_ii)
+  };
+
   class NewmarkIntegrator
   {
   public:
@@ -46,6 +68,7 @@ namespace floe::structure
     const ElasticModel &model_;
     double dt_, alpha_, beta_, gamma_, mass_damping_, stiffness_damping_;
     std::unique_ptr<SparseCholesky> solver_; ///< of the effective matrix
+    MassStiffnessProduct            mass_and_stiffness_;
     FeVector u_, v_, a_, f_, rhs_, y_mass_, y_stiffness_, u_next_;
     double   external_work_ = 0.0;
   };

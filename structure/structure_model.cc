@@ -214,8 +214,8 @@ namespace floe::structure
       void surface_motion(std::vector<Eigen::Vector3d> &displacement,
                           std::vector<Eigen::Vector3d> &velocity) const override
       {
-        fe_.to_surface.evaluate(integrator_ ? integrator_->displacement() : zero_, displacement);
-        fe_.to_surface.evaluate(integrator_ ? integrator_->velocity() : zero_, velocity);
+        fe_.to_surface.evaluate(integrator_ ? integrator_->displacement() : zero_,
+                                integrator_ ? integrator_->velocity() : zero_, displacement, velocity);
       }
 
       StructureEnergy energy() const override

@@ -100,6 +100,27 @@ TEST(Newmark, UndampedAverageAccelerationKeepsTheEnergy)
   EXPECT_LT(total_energy(hht), 0.999 * energy); // the high frequencies are damped out
 }
 
+// The integrator's fused product over the upper triangle is the two matrices' own products:
+// M x + K y to round-off (a row's entries times 1e-16 of the largest term).
+TEST(Newmark, TheFusedMassAndStiffnessProductIsTheSumOfTheTwoProducts)
+{
+  const test_shapes::Tube tube;
+  ClampedTube clamped(tube, 12, 8);
+  const ElasticModel &model = *clamped.model;
+  FeVector x = model.make_vector(), y = model.make_vector();
+  for (unsigned int i = 0; i < x.size(); ++i)
+    x(i) = std::cos(0.71 * i), y(i) = 1e-3 * std::sin(1.3 * i);
+  FeVector fused = model.make_vector(), reference = model.make_vector(), ky = model.make_vector();
+  MassStiffnessProduct(model.mass_matrix(), model.stiffness_matrix()).vmult(fused, x, y);
+  model.mass_matrix().vmult(reference, x);
+  model.stiffness_matrix().vmult(ky, y);
+  reference += ky;
+  const double scale = reference.linfty_norm();
+  fused -= reference;
+  EXPECT_LT(fused.linfty_norm(), 1e-12 * scale);
+  EXPECT_GT(ky.linfty_norm(), 0.1 * scale); // both products matter in the sum
+}
+
 TEST(Newmark, FreeDecayRecoversTheRayleighDampingRatio)
 {
   const test_shapes::Tube tube;
