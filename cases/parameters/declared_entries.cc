@@ -1,8 +1,12 @@
 // DeclaredEntries: deal.II keeps its declarations in a private tree, so they are read back from
-// the handler's own short .prm output (subsection / set / end lines).
+// the handler's own JSON output (an entry is an object holding "value", with its
+// "pattern_description"; a section is any other object).
 #include "cases/parameters/declared_entries.h"
 
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/patterns.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -57,29 +61,73 @@ namespace floe::cases
   DeclaredEntries::DeclaredEntries(const dealii::ParameterHandler &prm)
   {
     std::ostringstream text;
-    prm.print_parameters(text, dealii::ParameterHandler::ShortPRM);
-    std::istringstream       lines(text.str());
-    std::vector<std::string> sections;
-    std::string              line;
-    const auto               joined = [&sections](const std::string &last) {
-      std::string path;
-      for (const std::string &s : sections)
-        path += s + "/";
-      return path + last;
-    };
-    while (std::getline(lines, line))
-      {
-        line = trimmed(line);
-        if (line.rfind("subsection ", 0) == 0)
+    prm.print_parameters(text, dealii::ParameterHandler::JSON);
+    const auto walk = [this](const auto &self, const nlohmann::json &section, const std::string &prefix) -> void {
+      for (const auto &[name, item] : section.items())
+        if (item.contains("value"))
           {
-            sections_.insert(joined(trimmed(line.substr(11))));
-            sections.push_back(trimmed(line.substr(11)));
+            entries_.insert(prefix + name);
+            patterns_[prefix + name] = item.at("pattern_description").template get<std::string>();
           }
-        else if (line == "end" && !sections.empty())
-          sections.pop_back();
-        else if (line.rfind("set ", 0) == 0)
-          entries_.insert(joined(trimmed(line.substr(4, line.find('=') - 4))));
+        else
+          {
+            sections_.insert(prefix + name);
+            self(self, item, prefix + name + "/");
+          }
+    };
+    walk(walk, nlohmann::json::parse(text.str()), "");
+  }
+
+  std::string
+  DeclaredEntries::refusal(const std::string &path, const std::string &value) const
+  {
+    const std::string &description = patterns_.at(path);
+    if (dealii::Patterns::pattern_factory(description)->match(value))
+      return "";
+    return "'" + path + "' = '" + value + "' is not valid: it takes " + pattern_in_words(description);
+  }
+
+  std::string
+  pattern_in_words(const std::string &description)
+  {
+    std::string text = trimmed(description);
+    if (text.size() >= 2 && text.front() == '[' && text.back() == ']')
+      text = trimmed(text.substr(1, text.size() - 2));
+    const auto word_end = text.find(' ');
+    const std::string kind = text.substr(0, word_end);
+    std::string       rest = word_end == std::string::npos ? "" : trimmed(text.substr(word_end));
+    if (rest.rfind("range ", 0) == 0) // "[Integer range 1...2147483647 (inclusive)]"
+      rest = rest.substr(6);
+    if (kind == "Bool")
+      return "true or false";
+    if (kind == "Selection")
+      {
+        std::string choices = rest;
+        for (std::size_t bar = choices.find('|'); bar != std::string::npos; bar = choices.find('|', bar))
+          choices.replace(bar, 1, ", ");
+        return "one of " + choices;
       }
+    if ((kind == "Double" || kind == "Integer") && rest.find("...") != std::string::npos)
+      {
+        const std::string what = kind == "Double" ? "a number" : "an integer";
+        const std::string low = rest.substr(0, rest.find("...")), after = rest.substr(rest.find("...") + 3);
+        const std::string high = after.substr(0, after.find(' '));
+        // deal.II writes an unbounded side as -MAX_DOUBLE, MAX_DOUBLE or the int's limits.
+        const auto unbounded = [](const std::string &bound) {
+          return bound.find("MAX_") != std::string::npos || bound == "2147483647" || bound == "-2147483648";
+        };
+        const bool no_low = unbounded(low), no_high = unbounded(high);
+        if (no_low && no_high)
+          return what;
+        if (no_high)
+          return what + " >= " + low;
+        if (no_low)
+          return what + " <= " + high;
+        return what + " in [" + low + ", " + high + "]";
+      }
+    if (kind == "Double" || kind == "Integer")
+      return kind == "Double" ? "a number" : "an integer";
+    return text;
   }
 
   bool

@@ -87,6 +87,8 @@ namespace floe::cases
       const std::string path = normalized_path(o.substr(0, equal));
       if (!declared.has_entry(path))
         throw dem::InputError("override '" + o + "': " + not_declared(path, declared));
+      if (const std::string why = declared.refusal(path, trimmed(o.substr(equal + 1))); !why.empty())
+        throw dem::InputError("override '" + o + "': " + why);
       const auto [sections, key] = split_path(path);
       for (const std::string &section : sections)
         prm.enter_subsection(section);
@@ -150,8 +152,18 @@ namespace floe::cases
         throw dem::InputError("scene '" + file + "' sets no parameter; an empty scene would run every default");
     }
 
+    /// The value of a "set key = value" line's @p rest (" key = value"), as deal.II reads it;
+    /// empty without an '='.
+    std::string
+    set_value(const std::string &rest)
+    {
+      const auto equal = rest.find('=');
+      return equal == std::string::npos ? "" : trimmed(rest.substr(equal + 1));
+    }
+
     /// Refuses a subsection or an entry of @p file that @p declared does not hold, naming the line
-    /// and the nearest declared name (deal.II's own message gives no suggestion).
+    /// and the nearest declared name (deal.II's own message gives no suggestion), and a value the
+    /// entry does not take, with the values it takes.
     void
     require_declared(const std::string &file, const DeclaredEntries &declared)
     {
@@ -172,11 +184,17 @@ namespace floe::cases
             }
           else if (word == "end" && !sections.empty())
             sections.pop_back();
-          else if (word == "set" && !declared.has_entry(prefix + normalized_path(rest.substr(0, rest.find('=')))))
-            unknown = prefix + normalized_path(rest.substr(0, rest.find('=')));
+          const std::string where = "scene '" + file + "', line " + std::to_string(number) + ": ";
+          if (word == "set")
+            {
+              const std::string path = prefix + normalized_path(rest.substr(0, rest.find('=')));
+              if (!declared.has_entry(path))
+                unknown = path;
+              else if (const std::string why = declared.refusal(path, set_value(rest)); !why.empty())
+                throw dem::InputError(where + why);
+            }
           if (!unknown.empty())
-            throw dem::InputError("scene '" + file + "', line " + std::to_string(number) + ": " +
-                                  not_declared(unknown, declared));
+            throw dem::InputError(where + not_declared(unknown, declared));
         }
     }
   } // namespace

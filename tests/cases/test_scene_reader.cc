@@ -96,6 +96,29 @@ TEST(SceneReader, AMisspeltKeyOrSectionIsRefusedWithItsLineAndTheNearestName)
     }
 }
 
+// A value outside the entry's values is refused in words, naming the entry and the values it
+// takes, in a file (with its line) and on the command line, not in deal.II's pattern syntax.
+TEST(SceneReader, AValueAnEntryDoesNotTakeIsRefusedWithTheValuesItTakes)
+{
+  const std::string number = refusal(scene_file("number.prm", "subsection Ice\n  set drift speed = abc\nend\n"));
+  EXPECT_NE(number.find("number.prm', line 2: 'Ice/drift speed' = 'abc' is not valid: it takes a number >= 0"),
+            std::string::npos)
+    << number;
+  const std::string choice = refusal(scene_file("choice.prm", "subsection Structure\n  set mode = flexible\nend\n"));
+  EXPECT_NE(choice.find("'Structure/mode' = 'flexible' is not valid: it takes one of rigid, elastic, modal"),
+            std::string::npos)
+    << choice;
+  const std::string integer = refusal("", {"Coupling/steps per exchange = 0"});
+  EXPECT_NE(integer.find("'Coupling/steps per exchange' = '0' is not valid: it takes an integer in [1, 100000]"),
+            std::string::npos)
+    << integer;
+  const std::string flag = refusal("", {"Structure/flooded=maybe"});
+  EXPECT_NE(flag.find("'Structure/flooded' = 'maybe' is not valid: it takes true or false"), std::string::npos) << flag;
+  for (const std::string &message : {number, choice, integer, flag})
+    EXPECT_EQ(message.find("pattern"), std::string::npos) << message;
+  EXPECT_EQ(refusal("", {"Ice/drift speed = 0.05", "Structure/mode = modal"}), ""); // valid values still read
+}
+
 TEST(SceneReader, AnOverrideTakesAFilesSpacingAndNamesAWrongSection)
 {
   dealii::ParameterHandler prm;
