@@ -9,22 +9,16 @@ short to resolve the cycle.
 
     python3 cases/report/load_period.py RUN_DIR T0
 """
-import gzip
-import os
 import sys
-import warnings
 
 import numpy as np
+
+from force_series import complete_rows
 
 
 def fx_series(folder):
     """(t, Fx) of the run's complete rows."""
-    path = os.path.join(folder, "forces.csv.gz")
-    path = path if os.path.exists(path) else os.path.join(folder, "forces.csv")
-    with (gzip.open if path.endswith(".gz") else open)(path, "rt") as f, warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # a partial last row of a run still writing
-        a = np.genfromtxt(f, delimiter=",", skip_header=1, invalid_raise=False)
-    a = a[~np.isnan(a).any(axis=1)]
+    a = complete_rows(folder)
     return a[:, 0], a[:, 1]
 
 

@@ -7,24 +7,18 @@ with both uncertainties combined. Writes a Markdown table to standard output.
 
     python3 cases/report/paired_window.py RUN_A RUN_B T0 T1 [--names=A,B]
 """
-import gzip
-import os
 import sys
-import warnings
 
 import numpy as np
+
+from force_series import complete_rows
 
 BATCHES = 8
 
 
 def force_series(folder):
     """(t, Fx, Fz) of the run's complete rows."""
-    path = os.path.join(folder, "forces.csv.gz")
-    path = path if os.path.exists(path) else os.path.join(folder, "forces.csv")
-    with (gzip.open if path.endswith(".gz") else open)(path, "rt") as f, warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # a partial last row of a run still writing
-        a = np.genfromtxt(f, delimiter=",", skip_header=1, invalid_raise=False)
-    a = a[~np.isnan(a).any(axis=1)]
+    a = complete_rows(folder)
     return a[:, 0], a[:, 1], a[:, 3]
 
 
