@@ -18,7 +18,7 @@ namespace floe::structure
     row_start_.reserve(n + 1);
     row_start_.push_back(0);
     diagonal_.assign(n, {0.0, 0.0});
-    double largest = 0.0;
+    std::array<double, 2> largest{0.0, 0.0}; ///< of M's and of K's entries
     for (unsigned int row = 0; row < n; ++row)
       {
         // Each end() copies the next row out of Trilinos: take them once per row.
@@ -27,7 +27,7 @@ namespace floe::structure
           {
             if (k == k_end || k->column() != m->column())
               throw std::logic_error("MassStiffnessProduct: M and K differ in pattern in row " + std::to_string(row));
-            largest = std::max({largest, std::abs(m->value()), std::abs(k->value())});
+            largest = {std::max(largest[0], std::abs(m->value())), std::max(largest[1], std::abs(k->value()))};
             if (m->column() == row)
               diagonal_[row] = {m->value(), k->value()};
             else if (m->column() > row)
@@ -44,13 +44,13 @@ namespace floe::structure
     FeVector x(n), zero(n), fused(n), reference(n);
     for (unsigned int i = 0; i < n; ++i)
       x(i) = std::sin(1.0 + 12.9898 * i);
-    for (const auto &[matrix, name] : {std::pair{&mass, "M"}, std::pair{&stiffness, "K"}})
+    for (const bool is_mass : {true, false})
       {
-        matrix->vmult(reference, x);
-        vmult(fused, matrix == &mass ? x : zero, matrix == &mass ? zero : x);
+        (is_mass ? mass : stiffness).vmult(reference, x);
+        vmult(fused, is_mass ? x : zero, is_mass ? zero : x);
         fused -= reference;
-        if (fused.linfty_norm() > 1e-10 * largest)
-          throw std::logic_error(std::string("MassStiffnessProduct: ") + name + " is not symmetric");
+        if (fused.linfty_norm() > 1e-10 * largest[is_mass ? 0 : 1])
+          throw std::logic_error(std::string("MassStiffnessProduct: ") + (is_mass ? "M" : "K") + " is not symmetric");
       }
   }
 
