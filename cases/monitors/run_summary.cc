@@ -126,7 +126,7 @@ namespace floe::cases
   {
     const auto number = [&](const ordered_json &j, const char *key) { return j.value(key, 0.0); };
     const auto count  = [&](const char *key) { return summary.value(key, std::size_t(0)); };
-    const ordered_json &cleared = summary.at("particles_cleared");
+    const ordered_json cleared = summary.value("particles_cleared", ordered_json::object());
     std::printf("%s: %llu steps, %.4g s simulated in %.1f s wall (%.3g particle-steps/s); %zu bonds broken, %zu "
                 "particles cleared downstream and %zu below, %zu lost; output in %s\n",
                 status.c_str(), static_cast<unsigned long long>(count("steps")), number(summary, "simulated_time"),
