@@ -42,16 +42,21 @@ namespace floe::cases
       return previous[b.size()];
     }
 
+    /// The name of a section (a set's element) or of an entry (a map's key).
+    const std::string &name_of(const std::string &section) { return section; }
+    const std::string &name_of(const std::pair<const std::string, std::string> &entry) { return entry.first; }
+
+    template <typename Names>
     std::string
-    nearest(const std::set<std::string> &candidates, const std::string &path)
+    nearest(const Names &candidates, const std::string &path)
     {
       const std::string wanted = lower_case(path);
       std::string       best;
       std::size_t       best_distance = std::numeric_limits<std::size_t>::max();
-      for (const std::string &candidate : candidates)
-        if (const std::size_t d = edit_distance(wanted, lower_case(candidate)); d < best_distance)
+      for (const auto &candidate : candidates)
+        if (const std::size_t d = edit_distance(wanted, lower_case(name_of(candidate))); d < best_distance)
           {
-            best          = candidate;
+            best          = name_of(candidate);
             best_distance = d;
           }
       return best;
@@ -65,10 +70,7 @@ namespace floe::cases
     const auto walk = [this](const auto &self, const nlohmann::json &section, const std::string &prefix) -> void {
       for (const auto &[name, item] : section.items())
         if (item.contains("value"))
-          {
-            entries_.insert(prefix + name);
-            patterns_[prefix + name] = item.at("pattern_description").template get<std::string>();
-          }
+          patterns_[prefix + name] = item.at("pattern_description").template get<std::string>();
         else
           {
             sections_.insert(prefix + name);
@@ -133,7 +135,7 @@ namespace floe::cases
   bool
   DeclaredEntries::has_entry(const std::string &path) const
   {
-    return entries_.count(path) > 0;
+    return patterns_.count(path) > 0;
   }
 
   bool
@@ -145,7 +147,7 @@ namespace floe::cases
   std::string
   DeclaredEntries::nearest_entry(const std::string &path) const
   {
-    return nearest(entries_, path);
+    return nearest(patterns_, path);
   }
 
   std::string

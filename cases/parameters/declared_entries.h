@@ -35,8 +35,7 @@ namespace floe::cases
     std::string refusal(const std::string &path, const std::string &value) const;
 
   private:
-    std::map<std::string, std::string> patterns_; ///< entry path -> deal.II's pattern description
-    std::set<std::string>              entries_;
+    std::map<std::string, std::string> patterns_; ///< every entry's path -> deal.II's pattern description
     std::set<std::string>              sections_;
   };
 
