@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 # CHOLMOD in place of the reference BLAS: the elastic structure's step (its supernodal solves) is
 # about 30 % faster with it (bench/structure_bench.cc).
 packages=(cmake g++ make ccache libeigen3-dev libgtest-dev libvtk9-dev libdeal.ii-dev libsuitesparse-dev
-          libopenblas0-serial nlohmann-json3-dev jq pkg-config libfftw3-dev python3-matplotlib python3-numpy)
+          libopenblas0-serial nlohmann-json3-dev jq pkg-config libfftw3-dev python3-matplotlib python3-numpy python3-scipy python3-vtk9)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -32,3 +32,6 @@ set_tests_properties(cases.TheLoadPeriodOfASawToothIsItsPeriod PROPERTIES LABELS
 add_test(NAME cases.APairedWindowGivesTheDifferenceOfTwoRunsWithItsUncertainty
          COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_window.py ${PROJECT_SOURCE_DIR}/cases/report/paired_window.py)
 set_tests_properties(cases.APairedWindowGivesTheDifferenceOfTwoRunsWithItsUncertainty PROPERTIES LABELS fast TIMEOUT 120)
+add_test(NAME cases.TheBrokenPiecesOfAFrameAreItsUnbondedSetsWithTheirLengthAndBuoyancy
+         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_pieces.py ${PROJECT_SOURCE_DIR}/cases/report/pieces.py)
+set_tests_properties(cases.TheBrokenPiecesOfAFrameAreItsUnbondedSetsWithTheirLengthAndBuoyancy PROPERTIES LABELS fast TIMEOUT 120)
