@@ -127,7 +127,7 @@ def analyse_frame(path, scene):
     """The row of pieces.csv for one frame, and the broken pieces' (length / h, mass [kg])."""
     centres, radii, bonds = read_frame(path)
     labels, count = piece_labels(len(radii), bonds)
-    length, width = piece_extents(labels, count, centres, radii)
+    length = piece_extents(labels, count, centres, radii)[0]
     mass_of = scene.ice_density * 4 / 3 * math.pi * radii ** 3
     piece_mass = np.bincount(labels, mass_of, count)
     size = np.bincount(labels, minlength=count)
@@ -158,7 +158,7 @@ def analyse_frame(path, scene):
     row["near_cone_net_buoyancy_N"] = buoyancy[near].sum()
     row["under_cone_mass_kg"] = mass_of[under].sum()
     row["under_cone_net_buoyancy_N"] = buoyancy[under].sum()
-    return row, ratio[pieces], piece_mass[pieces], width[pieces] / scene.thickness
+    return row, ratio[pieces], piece_mass[pieces], (centres, broken)
 
 
 CRACK_CLASSES = [(-math.inf, 0), (0, 2), (2, 5), (5, 10), (10, math.inf)]
@@ -181,11 +181,34 @@ def weighted_median(values, weights):
     return values[order][np.searchsorted(cumulative, 0.5 * cumulative[-1])]
 
 
-def plot(path, rows, lengths, masses, cracks, t0):
+def side_view(axes, last, scene):
+    """The last frame in a slice 0.1 m thick through the cone's axis (|y| < 0.05 m, so that what
+lies beside the cone does not show inside its profile), sheet and broken ice,
+    with the cone's profile (55 degrees from horizontal, the neck 0.135 m down: cases.md section 2)."""
+    t, (centres, broken) = last
+    radius = scene.cone_diameter / 2
+    slab = np.abs(centres[:, 1]) < 0.05
+    for chosen, colour, label in ((slab & ~broken, "0.7", "sheet"), (slab & broken, "tab:red", "broken ice")):
+        axes.scatter(centres[chosen, 0], centres[chosen, 2], s=0.5, c=colour, label=label, rasterized=True)
+    neck = radius - 0.135 / math.tan(math.radians(55))
+    for side in (-1, 1):
+        axes.plot([side * (radius + 0.05 / math.tan(math.radians(55))), side * neck, side * neck],
+                  [0.05, -0.135, -0.3], "b", lw=1)
+    axes.axhline(0, color="c", lw=0.5)
+    axes.set_xlim(-radius - 0.6, radius + 0.3)
+    axes.set_ylim(-0.3, 0.05)
+    axes.set_aspect("equal")
+    axes.set_xlabel("x [m] (drift →)")
+    axes.set_ylabel("z [m]")
+    axes.set_title("t = %.2f s, the slice |y| < 0.05 m, with the cone's profile" % t, fontsize=10)
+    axes.legend(fontsize=8, markerscale=8, loc="lower left")
+
+
+def plot(path, rows, lengths, masses, cracks, last, scene, t0):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (a, b, c) = plt.subplots(1, 3, figsize=(16, 4))
+    fig, ((a, b), (c, d)) = plt.subplots(2, 2, figsize=(13, 8))
     edges = np.concatenate([[0.5], np.geomspace(1, max(lengths.max(), 20) * 1.01, 30)])
     a.hist(lengths, bins=edges, weights=masses / masses.sum(), color="0.4")
     a.axvspan(5, 10, color="tab:orange", alpha=0.3, zorder=0, label="the study's pieces: 5 to 10 h")
@@ -193,7 +216,7 @@ def plot(path, rows, lengths, masses, cracks, t0):
     a.set_xlabel("piece length / ice thickness h")
     a.set_ylabel("fraction of the broken ice's mass")
     a.set_title("broken pieces, every frame from %.2f s" % t0, fontsize=10)
-    a.legend(fontsize=8)
+    a.legend(fontsize=8, loc="upper center")
     t = np.array([r["t_s"] for r in rows])
     b.plot(t, [r["near_cone_mass_kg"] for r in rows], "o-", label="broken ice near the cone [kg]")
     b.plot(t, [r["near_cone_submerged_mass_kg"] for r in rows], "s-", label="  of it under water [kg]")
@@ -213,6 +236,7 @@ def plot(path, rows, lengths, masses, cracks, t0):
     c.set_ylabel("bonds broken from %.2f s" % t0)
     c.set_title("where the bonds broke (%d bonds)" % distance.size, fontsize=10)
     c.legend(fontsize=8)
+    side_view(d, last, scene)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
@@ -227,7 +251,8 @@ def main():
     scene = Scene(args.run)
     rows, lengths, masses = [], [], []
     for t, path in frames(args.run):
-        row, length, mass, _ = analyse_frame(path, scene)
+        row, length, mass, last = analyse_frame(path, scene)
+        last = (t, last)
         rows.append(dict(t_s=t, **row))
         if t >= args.t0:
             lengths.append(length)
@@ -255,7 +280,7 @@ def main():
         chosen = (cracks[0] >= low) & (cracks[0] < high)
         print("  %5g to %4g h: %5.1f %% (%d, %.0f %% of them in tension)"
               % (low, high, 100 * chosen.mean(), chosen.sum(), 100 * (cracks[1][chosen] == "tension").mean() if chosen.any() else 0))
-    plot(os.path.join(out, "pieces.png"), rows, lengths, masses, cracks, args.t0)
+    plot(os.path.join(out, "pieces.png"), rows, lengths, masses, cracks, last, scene, args.t0)
 
 
 if __name__ == "__main__":
