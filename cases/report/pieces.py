@@ -32,25 +32,11 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
+from floe_report import read_parameters
+
 GRAVITY = 9.81  # [m/s^2], physics.md section 1
 # The piece length classes of the table and the figure, in ice thicknesses.
 LENGTH_CLASSES = [(0, 2), (2, 5), (5, 10), (10, math.inf)]
-
-
-def scene_values(folder):
-    """{'Section/key': value} of the run's scene.prm (nested sections joined with '/')."""
-    values, sections = {}, []
-    with open(os.path.join(folder, "scene.prm")) as f:
-        for line in f:
-            line = line.split("#", 1)[0].strip()
-            if line.startswith("subsection "):
-                sections.append(line[len("subsection "):].strip())
-            elif line == "end" and sections:
-                sections.pop()
-            elif line.startswith("set "):
-                key, value = line[4:].split("=", 1)
-                values["/".join(sections + [key.strip()])] = value.strip()
-    return values
 
 
 def frames(folder):
@@ -115,7 +101,7 @@ class Scene:
     densities and the cone's waterline diameter."""
 
     def __init__(self, folder):
-        v = scene_values(folder)
+        v = read_parameters(os.path.join(folder, "scene.prm"))
         diameter, layers = float(v["Ice/particle diameter"]), int(v["Ice/layers"])
         self.thickness = diameter * (1 + (layers - 1) * math.sqrt(2.0 / 3.0))
         self.ice_density = float(v["Ice/density"])
@@ -248,6 +234,10 @@ def main():
     parser.add_argument("-o", dest="out")
     args = parser.parse_args()
     out = args.out or args.run
+    for needed in ("scene.prm", "particles.pvd"):
+        if not os.path.isfile(os.path.join(args.run, needed)):
+            raise SystemExit("pieces.py: %s has no %s (a run folder of floe run, with particle frames: "
+                             "Run/frame interval)" % (args.run, needed))
     scene = Scene(args.run)
     rows, lengths, masses = [], [], []
     for t, path in frames(args.run):
