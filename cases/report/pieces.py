@@ -3,7 +3,7 @@
 the pieces the cone breaks off are, against the study's wedge-shaped pieces 5 to 10 ice
 thicknesses long (cases.md), and how much of that ice stays near the cone and presses on it.
 
-    python3 cases/report/pieces.py RUN_DIR [--from T0] [-o OUT_DIR]
+    python3 cases/report/pieces.py RUN_DIR [--from T0] [--to T1] [-o OUT_DIR]
 
 A piece is a set of particles joined by intact bonds (the frames' line cells with bond_state 0).
 The sheet is every piece that reaches the sheet's back (within one particle diameter of the
@@ -150,13 +150,13 @@ def analyse_frame(path, scene):
 CRACK_CLASSES = [(-math.inf, 0), (0, 2), (2, 5), (5, 10), (10, math.inf)]
 
 
-def crack_distances(folder, scene, t0):
+def crack_distances(folder, scene, t0, t1):
     """(distance from the cone's waterline circle in plan / h, mode) of each bond broken from t0
-    (cracks.csv(.gz)); negative inside the circle."""
+    to t1 (cracks.csv(.gz)); negative inside the circle."""
     path = os.path.join(folder, "cracks.csv.gz")
     path = path if os.path.exists(path) else os.path.join(folder, "cracks.csv")
     with (gzip.open if path.endswith(".gz") else open)(path, "rt") as f:
-        rows = [r for r in csv.DictReader(f) if float(r["t_s"]) >= t0]
+        rows = [r for r in csv.DictReader(f) if t0 <= float(r["t_s"]) <= t1]
     r = np.array([math.hypot(float(c["x_m"]), float(c["y_m"])) for c in rows])
     return (r - scene.cone_diameter / 2) / scene.thickness, np.array([c["mode"] for c in rows])
 
@@ -190,7 +190,7 @@ lies beside the cone does not show inside its profile), sheet and broken ice,
     axes.legend(fontsize=8, markerscale=8, loc="lower left")
 
 
-def plot(path, rows, lengths, masses, cracks, last, scene, t0):
+def plot(path, rows, lengths, masses, cracks, last, scene, window):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -201,7 +201,7 @@ def plot(path, rows, lengths, masses, cracks, last, scene, t0):
     a.set_xscale("log")
     a.set_xlabel("piece length / ice thickness h")
     a.set_ylabel("fraction of the broken ice's mass")
-    a.set_title("broken pieces, every frame from %.2f s" % t0, fontsize=10)
+    a.set_title("broken pieces, every frame %s" % window, fontsize=10)
     a.legend(fontsize=8, loc="upper center")
     t = np.array([r["t_s"] for r in rows])
     b.plot(t, [r["near_cone_mass_kg"] for r in rows], "o-", label="broken ice near the cone [kg]")
@@ -219,7 +219,7 @@ def plot(path, rows, lengths, masses, cracks, last, scene, t0):
            label=["in tension (+ bending)", "in shear (+ twist)"], color=["tab:blue", "tab:red"])
     c.axvspan(5, 10, color="tab:orange", alpha=0.3, zorder=0, label="5 to 10 h: the study's piece length")
     c.set_xlabel("distance of the broken bond from the cone's waterline circle / h")
-    c.set_ylabel("bonds broken from %.2f s" % t0)
+    c.set_ylabel("bonds broken %s" % window)
     c.set_title("where the bonds broke (%d bonds)" % distance.size, fontsize=10)
     c.legend(fontsize=8)
     side_view(d, last, scene)
@@ -231,6 +231,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("run")
     parser.add_argument("--from", dest="t0", type=float, default=0.0)
+    parser.add_argument("--to", dest="t1", type=float, default=math.inf)
     parser.add_argument("-o", dest="out")
     args = parser.parse_args()
     out = args.out or args.run
@@ -244,7 +245,7 @@ def main():
         row, length, mass, last = analyse_frame(path, scene)
         last = (t, last)
         rows.append(dict(t_s=t, **row))
-        if t >= args.t0:
+        if args.t0 <= t <= args.t1:
             lengths.append(length)
             masses.append(mass)
     with open(os.path.join(out, "pieces.csv"), "w") as f:
@@ -252,7 +253,8 @@ def main():
         for r in rows:
             f.write(",".join("%.6g" % v for v in r.values()) + "\n")
     lengths, masses = np.concatenate(lengths), np.concatenate(masses)
-    print("ice thickness h = %.4f m; %d frames from %.3f s" % (scene.thickness, sum(r["t_s"] >= args.t0 for r in rows), args.t0))
+    print("ice thickness h = %.4f m; %d frames from %.3f s to %g s"
+          % (scene.thickness, sum(args.t0 <= r["t_s"] <= args.t1 for r in rows), args.t0, args.t1))
     print("broken pieces over those frames, weighted by mass: median length %.2f h" % weighted_median(lengths, masses))
     for low, high in LENGTH_CLASSES:
         chosen = (lengths >= low) & (lengths < high)
@@ -264,13 +266,14 @@ def main():
               % (r["t_s"], r["broken_mass_kg"], r["single_particle_mass_fraction"], r["near_cone_mass_kg"],
                  r["near_cone_submerged_mass_kg"], r["near_cone_net_buoyancy_N"], r["under_cone_mass_kg"],
                  r["under_cone_net_buoyancy_N"]))
-    cracks = crack_distances(args.run, scene, args.t0)
-    print("bonds broken from %.3f s by their distance from the cone's waterline circle:" % args.t0)
+    cracks = crack_distances(args.run, scene, args.t0, args.t1)
+    print("bonds broken from %.3f s to %g s by their distance from the cone's waterline circle:" % (args.t0, args.t1))
     for low, high in CRACK_CLASSES:
         chosen = (cracks[0] >= low) & (cracks[0] < high)
         print("  %5g to %4g h: %5.1f %% (%d, %.0f %% of them in tension)"
               % (low, high, 100 * chosen.mean(), chosen.sum(), 100 * (cracks[1][chosen] == "tension").mean() if chosen.any() else 0))
-    plot(os.path.join(out, "pieces.png"), rows, lengths, masses, cracks, last, scene, args.t0)
+    window = "from %.2f s" % args.t0 + ("" if math.isinf(args.t1) else " to %.2f s" % args.t1)
+    plot(os.path.join(out, "pieces.png"), rows, lengths, masses, cracks, last, scene, window)
 
 
 if __name__ == "__main__":
