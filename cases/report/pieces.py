@@ -7,18 +7,20 @@ thicknesses long (cases.md), and how much of that ice stays near the cone and pr
 
 A piece is a set of particles joined by intact bonds (the frames' line cells with bond_state 0).
 The sheet is every piece that reaches the sheet's back (within one particle diameter of the
-rearmost particle: the pusher's rows, fed or not); every other piece is broken ice. Per piece,
-its length and width are the extents along the principal axes of its particles' centres in plan,
-plus one diameter; lengths are given in ice thicknesses h (the HCP sheet's, from the scene's
+rearmost particle: the pusher's rows, fed or not); every other piece is broken ice. A piece's
+length is the extent of its particles' centres along the major principal axis of their spread in
+plan, plus one diameter; lengths are given in ice thicknesses h (the HCP sheet's, from the scene's
 particle diameter and layers). Near the cone means the centre within one waterline diameter of
 the cone's axis (x = y = 0), outside the sheet; under the cone, within its waterline circle. The
 net buoyancy of that rubble is
 sum of (rho_w V_submerged - rho_i V) g over its particles (physics.md section 4): what it would
 press up on the cone and the sheet if it were at rest under them.
 
-Writes OUT_DIR/pieces.csv (one row per frame), OUT_DIR/pieces.png (the mass-weighted
-distribution of the piece length over the frames from T0, and the rubble near the cone against
-time) and prints the table. OUT_DIR defaults to RUN_DIR. Needs VTK's python module
+Writes OUT_DIR/pieces.csv (one row per frame) and OUT_DIR/pieces.png: the mass-weighted
+distribution of the piece length over the frames from T0 to T1, the rubble near and under the
+cone against time, where the bonds broke from T0 to T1 (cracks.csv's distance of each broken bond
+from the cone's waterline circle, in h), and the last frame in a slice through the cone's axis
+with the cone's profile; and prints the tables. OUT_DIR defaults to RUN_DIR. Needs VTK's python module
 (python3-vtk9), SciPy (python3-scipy) and matplotlib.
 """
 import argparse
@@ -70,8 +72,8 @@ def piece_labels(n, bonds):
     return labels, count
 
 
-def piece_extents(labels, count, centres, radii):
-    """(length, width) [m] of each piece: the extents of its centres along the principal axes of
+def piece_lengths(labels, count, centres, radii):
+    """The length [m] of each piece: the extent of its centres along the major principal axis of
     their spread in plan, plus one diameter."""
     x, y = centres[:, 0], centres[:, 1]
     n = np.bincount(labels, minlength=count).astype(float)
@@ -80,14 +82,11 @@ def piece_extents(labels, count, centres, radii):
     sxx, syy = np.bincount(labels, dx * dx, count), np.bincount(labels, dy * dy, count)
     sxy = np.bincount(labels, dx * dy, count)
     angle = 0.5 * np.arctan2(2 * sxy, sxx - syy)  # the major axis of each piece
-    c, s = np.cos(angle)[labels], np.sin(angle)[labels]
-    extents = []
-    for along in (dx * c + dy * s, -dx * s + dy * c):
-        low, high = np.full(count, np.inf), np.full(count, -np.inf)
-        np.minimum.at(low, labels, along)
-        np.maximum.at(high, labels, along)
-        extents.append(high - low + 2 * np.bincount(labels, radii, count) / n)
-    return extents[0], extents[1]
+    along = dx * np.cos(angle)[labels] + dy * np.sin(angle)[labels]
+    low, high = np.full(count, np.inf), np.full(count, -np.inf)
+    np.minimum.at(low, labels, along)
+    np.maximum.at(high, labels, along)
+    return high - low + 2 * np.bincount(labels, radii, count) / n
 
 
 def submerged_volume(z, radius):
@@ -98,7 +97,7 @@ def submerged_volume(z, radius):
 
 class Scene:
     """What the piece analysis needs of the run's scene: the ice thickness h of the HCP sheet, the
-    densities and the cone's waterline diameter."""
+    densities and the cone's waterline diameter, angle and neck depth."""
 
     def __init__(self, folder):
         v = read_parameters(os.path.join(folder, "scene.prm"))
@@ -107,13 +106,16 @@ class Scene:
         self.ice_density = float(v["Ice/density"])
         self.water_density = float(v["Water/density"])
         self.cone_diameter = float(v["Structure/waterline diameter"])
+        self.cone_angle = math.radians(float(v["Structure/cone angle"]))
+        self.neck_depth = float(v["Structure/neck depth"])
 
 
 def analyse_frame(path, scene):
-    """The row of pieces.csv for one frame, and the broken pieces' (length / h, mass [kg])."""
+    """The row of pieces.csv for one frame, the broken pieces' length / h and mass [kg], and
+    (centres, whether each particle is broken ice) for the side view."""
     centres, radii, bonds = read_frame(path)
     labels, count = piece_labels(len(radii), bonds)
-    length = piece_extents(labels, count, centres, radii)[0]
+    length = piece_lengths(labels, count, centres, radii)
     mass_of = scene.ice_density * 4 / 3 * math.pi * radii ** 3
     piece_mass = np.bincount(labels, mass_of, count)
     size = np.bincount(labels, minlength=count)
@@ -169,17 +171,17 @@ def weighted_median(values, weights):
 
 def side_view(axes, last, scene):
     """The last frame in a slice 0.1 m thick through the cone's axis (|y| < 0.05 m, so that what
-lies beside the cone does not show inside its profile), sheet and broken ice,
-    with the cone's profile (55 degrees from horizontal, the neck 0.135 m down: cases.md section 2)."""
+    lies beside the cone does not show inside its profile), sheet and broken ice, with the cone's
+    profile down to its neck and the shaft below."""
     t, (centres, broken) = last
     radius = scene.cone_diameter / 2
     slab = np.abs(centres[:, 1]) < 0.05
     for chosen, colour, label in ((slab & ~broken, "0.7", "sheet"), (slab & broken, "tab:red", "broken ice")):
         axes.scatter(centres[chosen, 0], centres[chosen, 2], s=0.5, c=colour, label=label, rasterized=True)
-    neck = radius - 0.135 / math.tan(math.radians(55))
+    neck = radius - scene.neck_depth / math.tan(scene.cone_angle)
     for side in (-1, 1):
-        axes.plot([side * (radius + 0.05 / math.tan(math.radians(55))), side * neck, side * neck],
-                  [0.05, -0.135, -0.3], "b", lw=1)
+        axes.plot([side * (radius + 0.05 / math.tan(scene.cone_angle)), side * neck, side * neck],
+                  [0.05, -scene.neck_depth, -0.3], "b", lw=1)
     axes.axhline(0, color="c", lw=0.5)
     axes.set_xlim(-radius - 0.6, radius + 0.3)
     axes.set_ylim(-0.3, 0.05)
@@ -240,8 +242,13 @@ def main():
             raise SystemExit("pieces.py: %s has no %s (a run folder of floe run, with particle frames: "
                              "Run/frame interval)" % (args.run, needed))
     scene = Scene(args.run)
+    run_frames = frames(args.run)
+    times = [t for t, _ in run_frames]
+    if not any(args.t0 <= t <= args.t1 for t in times):
+        raise SystemExit("pieces.py: no particle frame of %s lies in --from %g --to %g s (its frames: %g to %g s)"
+                         % (args.run, args.t0, args.t1, min(times), max(times)))
     rows, lengths, masses = [], [], []
-    for t, path in frames(args.run):
+    for t, path in run_frames:
         row, length, mass, last = analyse_frame(path, scene)
         last = (t, last)
         rows.append(dict(t_s=t, **row))

@@ -29,6 +29,8 @@ scene = """subsection Ice
 end
 subsection Structure
   set waterline diameter = 0.381
+  set cone angle = 55
+  set neck depth = 0.135
 end
 subsection Water
   set density = 1000
