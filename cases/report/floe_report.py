@@ -19,8 +19,10 @@ summary.json (the run's own analysis wrote it) or its scene.prm; the figures dra
 
 Given several folders it also writes, in the -o folder (default report/), across_runs.md with
 statistics_vs_speed.png (Fig. 15) and frequency_vs_speed.png, and across_runs.json. The numbers
-computed here are the slope k of the ice-load frequency against the drift speed, f = k v, fitted
-through the origin by weighted least squares, and, where flexible runs have a rigid run at the
+computed here are the highest peak of each run's Fx periodogram over its analysis window and the
+load cycles it gives in the window (load_period.py, from forces.csv), the slope k of the ice-load
+frequency against the drift speed, f = k v, fitted through the origin by weighted least squares,
+and, where flexible runs have a rigid run at the
 same drift speed beside them, the load's dynamic amplification (the flexible run's Fx statistics
 over the rigid one's); lock_in.png then shows the lock-in indicator over the drift speed and load_spectra.png each
 flexible run's load spectrum beside its rigid twin's.
@@ -30,6 +32,8 @@ Needs numpy and matplotlib: run it with Debian's /usr/bin/python3.
 
 import argparse
 import csv
+import functools
+import gzip
 import json
 import math
 import os
@@ -41,6 +45,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402 (after the backend is chosen)
 import numpy as np  # noqa: E402
 
+from load_period import load_period  # noqa: E402
+
 COMPONENTS = ("Fx", "Fy", "Fz")
 STATISTICS = ("max", "min", "mean", "std")
 
@@ -49,6 +55,7 @@ STUDY_STATISTICS = {
     0.08: {"Fx": (41.24, -0.36, 8.17, 6.14), "Fy": (21.31, -20.90, -1.20, 4.92), "Fz": (30.53, -3.08, 7.52, 5.26)},
     0.20: {"Fx": (57.62, -0.64, 13.58, 8.08), "Fy": (24.89, -25.00, -0.10, 5.19), "Fz": (39.21, -1.42, 10.90, 6.20)},
 }
+FORCE_FILES = ("forces.csv", "forces.csv.gz")
 SPEED_TOLERANCE = 1e-6  # a run's drift speed "is" a study speed within this [m/s]
 MODEL_TESTS_HZ_PER_M_S = 9.56  # dominant ice-load frequency over drift speed, model tests
 STUDY_DEM_HZ_PER_M_S = 7.15  # the same, the study's DEM
@@ -121,10 +128,13 @@ def read_parameters(path):
 
 def read_csv(path):
     """The columns of a CSV file with a header row as {name: array} (floats, or text where a column
-    is not numeric); None when the file is absent."""
+    is not numeric), from path or else its gzipped copy path.gz (as validation/ keeps the long
+    series); None when both are absent."""
     if not os.path.isfile(path):
-        return None
-    with open(path, newline="", encoding="utf-8") as f:
+        if not os.path.isfile(path + ".gz"):
+            return None
+        path += ".gz"
+    with (gzip.open if path.endswith(".gz") else open)(path, "rt", newline="", encoding="utf-8") as f:
         rows = list(csv.reader(f))
     if not rows:
         return None
@@ -192,6 +202,25 @@ class Run:
 
     def events_frequency(self):
         return get(self.summary, "analysis", "breaking_events", "frequency_Hz")
+
+    def periodogram_frequency(self):
+        """The highest peak of Fx's periodogram over the analysis window, from forces.csv
+        (load_period.py), with half its resolution (1 / the window) as its uncertainty, as an
+        estimate; None without a window, a drift speed or forces."""
+        return self._periodogram_frequency
+
+    @functools.cached_property
+    def _periodogram_frequency(self):
+        start, speed = self.window.get("start_s"), self.window.get("drift_speed_m_per_s")
+        if start is None or not speed or not any(os.path.exists(self.path(n)) for n in FORCE_FILES):
+            return None
+        p = load_period(self.folder, start, speed)
+        return {"value": p["frequency_Hz"], "uncertainty": p["resolution_Hz"] / 2}
+
+    def load_cycles(self):
+        """The load cycles in the analysis window: its length times the periodogram's frequency."""
+        f, w = self.periodogram_frequency(), self.window
+        return f["value"] * (w["end_s"] - w["start_s"]) if f and "end_s" in w else None
 
 
 def speed_text(v):
@@ -721,7 +750,9 @@ def frequency_points(runs, which):
 
 FREQUENCIES = (("dominant frequency of Fx (Welch; ± resolution/2)", Run.dominant_frequency, "o", "tab:blue",
                 "dominant"),
-               ("frequency of the breaking events in Fx", Run.events_frequency, "s", "tab:orange", "events"))
+               ("frequency of the breaking events in Fx", Run.events_frequency, "s", "tab:orange", "events"),
+               ("highest peak of Fx's periodogram over the window (± resolution/2)", Run.periodogram_frequency, "D",
+                "tab:green", "periodogram"))
 
 
 def plot_frequency_vs_speed(runs, folder, fits):
@@ -779,9 +810,12 @@ def runs_table(runs, folder):
         link = f"[{r.name}]({os.path.relpath(r.path('report.md'), folder)})"
         stats = [estimate(get(r.summary, "forces", c, s)) for c in ("Fx", "Fz") for s in ("mean", "std", "max")]
         rows.append([link, number(r.drift_speed)] + stats + [estimate(r.dominant_frequency()),
-                                                              estimate(r.events_frequency())])
+                                                              estimate(r.events_frequency()),
+                                                              estimate(r.periodogram_frequency()),
+                                                              number(r.load_cycles(), 3)])
     header = ["run", "v [m/s]", "Fx mean [N]", "Fx std [N]", "Fx max [N]", "Fz mean [N]", "Fz std [N]",
-              "Fz max [N]", "dominant f ± resolution/2 [Hz]", "events f [Hz]"]
+              "Fz max [N]", "dominant f ± resolution/2 [Hz]", "events f [Hz]", "periodogram f ± resolution/2 [Hz]",
+              "load cycles in the window"]
     return table(header, rows)
 
 
@@ -934,13 +968,16 @@ def write_across_runs(runs, folder):
         sections += [
             "## Ice-load frequency against drift speed",
             "The slope k of f = k v, fitted through the origin by weighted least squares (weights 1/sigma², "
-            "its standard error 1/sqrt(sum v²/sigma²)); with the load amplification of the lock-in table below, "
-            "the only numbers this script computes, the rest are read from each run's summary.json. The spectral "
-            "frequency's sigma is half its resolution.",
+            "its standard error 1/sqrt(sum v²/sigma²)). With the periodogram's peak and the load cycles in the "
+            "window (that peak times the window's length; from forces.csv, `load_period.py`) and the load "
+            "amplification of the lock-in table below, these are the only numbers this script computes; the "
+            "rest are read from each run's summary.json. A spectral frequency's sigma is half its resolution: "
+            "Welch's (the window over 4, so about 4 cycles per segment with 10 in the window) or the "
+            "periodogram's (1 / the window).",
             "\n".join(fit_text(label, fit) for (label, *_), fit in zip(FREQUENCIES, fits)),
-            "![frequency_vs_speed.png](frequency_vs_speed.png)\n\n*The dominant and the breaking-event frequency "
-            "of Fx against drift speed, the fitted lines through the origin, and the model tests' and the study's "
-            "ratios.*",
+            "![frequency_vs_speed.png](frequency_vs_speed.png)\n\n*The dominant (Welch), the periodogram's and "
+            "the breaking-event frequency of Fx against drift speed, the fitted lines through the origin, and the "
+            "model tests' and the study's ratios.*",
             "## Load statistics against drift speed",
             "![statistics_vs_speed.png](statistics_vs_speed.png)\n\n*Mean, standard deviation and maximum of Fx "
             "and Fz against drift speed with their uncertainties; open diamonds: the study's values at 0.08 and "
@@ -951,8 +988,10 @@ def write_across_runs(runs, folder):
         f.write("\n\n".join(sections) + "\n")
     result = {"fit": "f = k v through the origin, weighted least squares; k and its standard error [Hz per m/s]",
               "model_tests_Hz_per_m_per_s": MODEL_TESTS_HZ_PER_M_S, "study_dem_Hz_per_m_per_s": STUDY_DEM_HZ_PER_M_S,
-              "runs": [{"folder": r.folder, "drift_speed_m_per_s": r.drift_speed} for r in runs]}
-    for key, fit in zip(("dominant_frequency", "breaking_events"), fits):
+              "runs": [{"folder": r.folder, "drift_speed_m_per_s": r.drift_speed,
+                        "periodogram_frequency_Hz": r.periodogram_frequency(), "load_cycles": r.load_cycles()}
+                       for r in runs]}
+    for key, fit in zip(("dominant_frequency", "breaking_events", "periodogram"), fits):
         result[key] = {"k_Hz_per_m_per_s": fit[0], "standard_error": fit[1], "runs": fit[2]} if fit else None
     result["lock_in"] = [{"folder": r.folder, "rigid_twin": t.folder if t else None,
                           "indicator": get(r.summary, "analysis", "response", "lock_in"),

@@ -29,6 +29,9 @@ floe_script_test(AStiffHeavyFlexibleConeGivesTheRigidConesLoads long stiff_struc
 add_test(NAME cases.TheLoadPeriodOfASawToothIsItsPeriod
          COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_load_period.py ${PROJECT_SOURCE_DIR}/cases/report/load_period.py)
 set_tests_properties(cases.TheLoadPeriodOfASawToothIsItsPeriod PROPERTIES LABELS fast TIMEOUT 120)
+add_test(NAME cases.TheLoadFrequencyAcrossSpeedsIsFittedFromEachRunsPeriodogram
+         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_across_runs_period.py ${PROJECT_SOURCE_DIR}/cases/report/floe_report.py)
+set_tests_properties(cases.TheLoadFrequencyAcrossSpeedsIsFittedFromEachRunsPeriodogram PROPERTIES LABELS fast TIMEOUT 120)
 add_test(NAME cases.APairedWindowGivesTheDifferenceOfTwoRunsWithItsUncertainty
          COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_window.py ${PROJECT_SOURCE_DIR}/cases/report/paired_window.py)
 set_tests_properties(cases.APairedWindowGivesTheDifferenceOfTwoRunsWithItsUncertainty PROPERTIES LABELS fast TIMEOUT 120)

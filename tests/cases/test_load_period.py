@@ -1,7 +1,9 @@
-"""cases/report/load_period.py on a synthetic run folder: a saw-tooth Fx of period 0.75 s (teeth
-every 0.75 s rising by 20 N, with noise), sampled every 0.5 ms for 6 s, gives its frequency
-(1.333 Hz) within half the periodogram's resolution and its period within one 50 ms mean from the
-autocorrelation."""
+"""cases/report/load_period.py on synthetic run folders: a saw-tooth Fx (teeth rising by 20 N, with
+noise) sampled every 0.5 ms, of period 0.75 s for 6 s at 0.2 m/s and of the same drift per cycle
+(0.15 m) at 0.08 m/s, 1.875 s for 15 s, gives its frequency within half the periodogram's
+resolution and its period within one autocorrelation mean, at both speeds; a folder without a
+drift speed in summary.json and no --speed is refused."""
+import json
 import os
 import re
 import subprocess
@@ -11,17 +13,37 @@ import tempfile
 import numpy as np
 
 script = sys.argv[1]
-with tempfile.TemporaryDirectory() as folder:
-    t = np.arange(0.0, 6.0, 5e-4)
-    fx = 20.0 * np.mod(t / 0.75, 1.0) + np.random.default_rng(1).normal(0.0, 2.0, t.size)
+
+
+def write_run(folder, period, duration, speed=None):
+    t = np.arange(0.0, duration, 5e-4)
+    fx = 20.0 * np.mod(t / period, 1.0) + np.random.default_rng(1).normal(0.0, 2.0, t.size)
     columns = np.zeros((t.size, 11))
     columns[:, 0], columns[:, 1] = t, fx
     np.savetxt(os.path.join(folder, "forces.csv"), columns, delimiter=",", header="t_s,Fx_N,Fy_N,Fz_N,a,b,c,d,e,f,g",
                comments="")
-    out = subprocess.run([sys.executable, script, folder, "0.5"], capture_output=True, text=True, check=True).stdout
-print(out, end="")
-resolution = float(re.search(r"resolution ([0-9.]+) Hz", out).group(1))
-peak = float(re.search(r"periodogram peaks ([0-9.]+) Hz", out).group(1))
-period = float(re.search(r"at ([0-9.]+) s \(r", out).group(1))
-ok = abs(peak - 1 / 0.75) <= resolution / 2 and abs(period - 0.75) <= 0.05
+    if speed is not None:
+        with open(os.path.join(folder, "summary.json"), "w", encoding="utf-8") as f:
+            json.dump({"analysis": {"window": {"drift_speed_m_per_s": speed}}}, f)
+
+
+def finds_its_period(period, duration, speed, options):
+    with tempfile.TemporaryDirectory() as folder:
+        write_run(folder, period, duration, speed)
+        out = subprocess.run([sys.executable, script, folder, "0.5"] + options, capture_output=True, text=True,
+                             check=True).stdout
+    print(out, end="")
+    resolution = float(re.search(r"resolution ([0-9.]+) Hz", out).group(1))
+    peak = float(re.search(r"periodogram peaks ([0-9.]+) Hz", out).group(1))
+    mean = float(re.search(r"the ([0-9.]+) ms means", out).group(1)) * 1e-3
+    lag = float(re.search(r"at ([0-9.]+) s \(r", out).group(1))
+    return abs(peak - 1 / period) <= resolution / 2 and abs(lag - period) <= mean
+
+
+ok = finds_its_period(0.75, 6.0, None, ["--speed=0.2"]) and finds_its_period(1.875, 15.0, 0.08, [])
+with tempfile.TemporaryDirectory() as folder:
+    write_run(folder, 0.75, 6.0)
+    refused = subprocess.run([sys.executable, script, folder, "0.5"], capture_output=True, text=True)
+print(refused.stderr, end="")
+ok = ok and refused.returncode != 0 and "--speed" in refused.stderr
 sys.exit(0 if ok else 1)
