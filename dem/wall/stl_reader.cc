@@ -2,6 +2,7 @@
 
 #include "dem/input_error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -78,6 +79,8 @@ namespace floe::dem
         }
       };
       static constexpr std::uint32_t none = 0xffffffffu;
+      /// The largest cell index: an int64 with room for the neighbours' +-1.
+      static constexpr double outermost_cell = 4.0e18;
 
       Key
       key_of(const Vec3 &p) const
@@ -89,8 +92,8 @@ namespace floe::dem
               const double coordinate = p[d] + 0.0; // -0 and +0 are the same point
               std::memcpy(&key[d], &coordinate, sizeof(double));
             }
-          else
-            key[d] = static_cast<std::int64_t>(std::floor(p[d] / tolerance_));
+          else // far corners share the outermost cells, whose distances nearby() still checks
+            key[d] = static_cast<std::int64_t>(std::clamp(std::floor(p[d] / tolerance_), -outermost_cell, outermost_cell));
         return key;
       }
 
@@ -306,8 +309,13 @@ namespace floe::dem
   StlMesh
   read_stl(const std::string &path, const double merge_tolerance)
   {
+    return parse_stl(read_whole_file(path), path, merge_tolerance);
+  }
+
+  StlMesh
+  parse_stl(const std::string &data, const std::string &path, const double merge_tolerance)
+  {
     require_non_negative("STL file '" + path + "': merge_tolerance", merge_tolerance, "");
-    const std::string data = read_whole_file(path);
     VertexMerger      merger(merge_tolerance);
     StlMesh           mesh;
     if (looks_ascii(data))

@@ -32,4 +32,8 @@ namespace floe::dem
   /// Throws InputError naming the file and the line or facet for a missing or unreadable file,
   /// a truncated binary file, malformed ASCII, a non-finite coordinate, or no facet at all.
   StlMesh read_stl(const std::string &path, double merge_tolerance = 0.0);
+
+  /// The same for an STL file's contents @p data already in memory, named @p name in messages
+  /// (the fuzz target's way in, without a file per input).
+  StlMesh parse_stl(const std::string &data, const std::string &name, double merge_tolerance = 0.0);
 } // namespace floe::dem

@@ -187,6 +187,26 @@ TEST_F(StlReader, NearlyCoincidentCornersMergeWithinTheTolerance)
   EXPECT_EQ(edges(merged), std::make_pair(std::size_t(18), 2));
 }
 
+TEST_F(StlReader, FarCornersMergeByTheirDistanceWhateverTheirCell)
+{
+  // A cube 1e300 on a side read with a merge tolerance of 1e-6: the corners' cell indices
+  // (coordinate / tolerance, 1e306) lie far outside an int64. The fuzzer found the conversion
+  // undefined (fuzz/, UBSan); far corners now share the outermost cells, and only the distance
+  // decides a merge. The sanitized build replays this file (fuzz/corpus/stl/far_cube.stl).
+  std::vector<Corners> facets = cube_facets();
+  for (Corners &facet : facets)
+    for (Vec3 &x : facet)
+      x *= 1e300;
+  const StlMesh mesh = read_stl(write("far.stl", ascii(facets)), 1e-6);
+  // Oracle: the cube's 8 corners and its closed surface, the corners as written (0 and 1e300
+  // print exactly at 17 digits).
+  EXPECT_EQ(mesh.vertices.size(), 8u);
+  EXPECT_EQ(edges(mesh), std::make_pair(std::size_t(18), 2));
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(mesh.vertices[mesh.triangles[f][k]], facets[f][k]) << "facet " << f;
+}
+
 TEST_F(StlReader, TruncatedBinaryNamesTheFileAndTheFacet)
 {
   std::string data = binary(cube_facets(), "exported by a test");
