@@ -646,6 +646,38 @@ def ratio_section(run):
     return text
 
 
+def ice_thickness(run):
+    """The HCP sheet's thickness h = d (1 + (layers - 1) sqrt(2/3)) [m] from scene.prm; None without."""
+    d, layers = run.float_parameter("Ice/particle diameter"), run.float_parameter("Ice/layers")
+    return d * (1 + (layers - 1) * math.sqrt(2.0 / 3.0)) if d and layers else None
+
+
+def depth_bands_section(run):
+    """Where the mean load acts: profile_depth.csv's mean Fx and Fz summed over three bands of the
+    cone, the sheet's edge at the waterline (z > -h), the submerged face (to the neck) and the
+    shaft below it; empty without a cone's profile."""
+    depth, h = run.csv("profile_depth.csv"), ice_thickness(run)
+    neck, angle = run.float_parameter("Structure/neck depth"), run.float_parameter("Structure/cone angle")
+    if depth is None or not h or neck is None or angle is None or run.parameters.get("Structure/surface") != "cone":
+        return ""
+    z, fx, fz = depth["z_m"], depth["Fx_mean_N"], depth["Fz_mean_N"]
+    bands = ((f"the sheet's edge: z > -h = {number(-h, 3)} m", z > -h),
+             (f"the submerged face, to the neck at z = {number(-neck, 3)} m", (z <= -h) & (z > -neck)),
+             ("the shaft, below the neck", z <= -neck))
+    total = fx.sum()
+    rows = [(label, number(fx[k].sum(), 3), number(fz[k].sum(), 3),
+             number(fx[k].sum() / fz[k].sum(), 3) if fz[k].sum() > 0 else "–",
+             f"{100 * fx[k].sum() / total:.0f} %" if total else "–") for label, k in bands]
+    rows.append(("**all**", number(total, 3), number(fz.sum(), 3), number(total / fz.sum(), 3) if fz.sum() > 0 else "–",
+                 "100 %"))
+    friction_free = math.tan(math.radians(angle))
+    return ("## Where the mean load acts\n\n" + table(("band (depth bins of profile_depth.csv)", "Fx mean [N]",
+                                                       "Fz mean [N]", "Fx / Fz", "share of Fx"), rows) +
+            f"\n\nOn the {number(angle)}-degree face a contact without friction gives Fx / Fz = tan {number(angle)} deg = "
+            f"{number(friction_free, 3)}; sliding down the face with the scene's friction raises it (ISO 19906's "
+            "xi, above). The bands' sums are the one computation of this section.")
+
+
 def time_split_section(run):
     split = run.summary.get("time_split_s") or {}
     rows = [(phase, number(seconds)) for phase, seconds in split.items()]
@@ -718,9 +750,10 @@ def write_run_report(run):
     figures = draw_figures(run)
     sections = [f"# {run.summary.get('scene', run.name)}: run report", f"Run folder `{run.folder}`.",
                 facts_section(run), statistics_section(run), window_section(run), frequency_section(run),
-                ratio_section(run), response_section(run), figures_section(figures), time_split_section(run),
+                ratio_section(run), depth_bands_section(run), response_section(run), figures_section(figures),
+                time_split_section(run),
                 "*Every number above is read from summary.json (and scene.prm for the drift speed), apart from "
-                "the frequencies over the drift speed.*"]
+                "the frequencies over the drift speed and the depth bands' sums of profile_depth.csv.*"]
     with open(run.path("report.md"), "w", encoding="utf-8") as f:
         f.write("\n\n".join(x for x in sections if x) + "\n")
 

@@ -1,8 +1,9 @@
 #!/bin/bash
 # `floe report` renders a finished run: report.md and its figures (spectrum.png where the run has
-# a spectrum) exist and are not empty, and the Fx mean that report.md prints is summary.json's to
-# the printed digits (%.4g, the report's format); a run that ended before its analysis window
-# must say that it has no statistics.
+# a spectrum) exist and are not empty, the Fx mean that report.md prints is summary.json's to
+# the printed digits (%.4g, the report's format), and so is the sum of the depth bands' Fx means
+# (%.3g): the force profile distributes the whole load; a run that ended before its analysis
+# window must say that it has no statistics.
 #   report_renders.sh FLOE RUN_FOLDER_OR_SCENE [--set section/key=value ...]
 # A scene file is run first (into a temporary folder, with the overrides); a run folder is
 # copied, so that the test leaves it as it was.
@@ -36,4 +37,9 @@ printed=$(awk -F'|' '$2 ~ /^ *Fx *$/ && $3 ~ /this run/ { split($6, e, " ± "); 
   "$run/report.md")
 expected=$(printf '%.4g' "$(jq '.forces.Fx.mean.value' "$run/summary.json")")
 echo "Fx mean: report.md $printed, summary.json $expected"
-[ -n "$printed" ] && [ "$printed" = "$expected" ]
+[ -n "$printed" ] && [ "$printed" = "$expected" ] || exit 1
+# The depth bands split the load the cone takes: their Fx means sum to the run's (printed %.3g).
+banded=$(awk -F'|' '$2 ~ /\*\*all\*\*/ { gsub(/ /, "", $3); print $3 }' "$run/report.md")
+expected=$(printf '%.3g' "$(jq '.forces.Fx.mean.value' "$run/summary.json")")
+echo "Fx mean over the depth bands: report.md $banded, summary.json $expected"
+[ -n "$banded" ] && [ "$banded" = "$expected" ]
