@@ -145,6 +145,41 @@ namespace floe::cases
       std::printf("\n");
     }
 
+    /// The particle-steps of the run: today's particles for every step, unless a window is fed
+    /// at its back. Then the ice it feeds drifts on past the cone (beside it, and broken under
+    /// it) until its front reaches the clearance line, so the count grows with the ice's length
+    /// L + min(d, D) / L, d the drift and D the front's distance to the clearance line, summed
+    /// over the steps of the drift schedule. (Rubble and the channel the cone cuts change the
+    /// count by a few percent, which this leaves out.) Also gives the count at the end.
+    struct ParticleSteps
+    {
+      double total = 0.0; ///< over the run [-]
+      double at_end = 0.0; ///< the particles at the end time [-]
+      double fill_drift = 0.0; ///< D [m]; 0 without a fed window
+    };
+
+    ParticleSteps
+    expected_particle_steps(const Scene &scene, const Simulation &simulation, const double steps)
+    {
+      const dem::System &system = *simulation.system;
+      const double       n      = static_cast<double>(system.particles().size());
+      if (!simulation.inflow || n == 0.0 || scene.ice.window_length <= 0.0)
+        return {steps * n, n, 0.0};
+      double front = -HUGE_VAL;
+      for (const dem::Vec3 &x : system.particles().position)
+        front = std::max(front, x.x());
+      const double clearance =
+        ice_system_parameters(scene.run, scene.ice, scene.structure.model.cone).domain->upper.x();
+      const double             fill  = std::max(0.0, clearance - front);
+      const dem::DriftSchedule drift = scene.ice.drift();
+      const auto count = [&](const double t) { return n * (1.0 + std::min(drift.drift_at(t), fill) / scene.ice.window_length); };
+      constexpr int samples = 1000; // the midpoint rule over the run's time
+      double        sum     = 0.0;
+      for (int k = 0; k < samples; ++k)
+        sum += count((k + 0.5) / samples * scene.run.end_time);
+      return {steps * sum / samples, count(scene.run.end_time), fill};
+    }
+
     /// When the load analysis's window opens, and a warning when the run ends before it does.
     void
     print_analysis(const Scene &scene)
@@ -192,10 +227,15 @@ namespace floe::cases
     else if (converge_modes)
       std::printf("modes: none, the structure is rigid (Structure/mode)\n");
     print_analysis(scene);
-    const double speed = measured_speed(system);
-    std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps; memory %.1f MB; about %.0f s for the ice "
-                "at %.3g particle-steps/s (measured here on %d threads: %.0f s per simulated second)\n",
-                steps, scene.run.end_time, steps * n, system.memory_bytes() / 1e6, steps * n / speed, speed,
+    const double        speed = measured_speed(system);
+    const ParticleSteps work  = expected_particle_steps(scene, simulation, steps);
+    std::printf("steps %.0f for %.4g s simulated, %.3g particle-steps", steps, scene.run.end_time, work.total);
+    if (work.fill_drift > 0.0)
+      std::printf(" (the fed ice drifts %.3g m past the sheet's front to the clearance line: about %.0f particles "
+                  "at the end)", work.fill_drift, work.at_end);
+    std::printf("; memory %.1f MB; about %.0f s for the ice at %.3g particle-steps/s (measured here on %d threads "
+                "with the particles of t = 0: %.0f s per simulated second)\n",
+                system.memory_bytes() / 1e6, work.total / speed, speed,
                 n >= dem::System::min_particles_for_threads ? omp_get_max_threads() : 1,
                 n / system.time_step() / speed);
     if (const double step = measured_structure_step(simulation); step > 0.0)
@@ -203,7 +243,7 @@ namespace floe::cases
         const double structure_steps = std::ceil(steps / simulation.loop->steps_per_exchange());
         std::printf("and about %.0f s for the structure: %.0f steps of %.3g ms measured here (the mapping of loads "
                     "and motion not counted); about %.0f s in all\n",
-                    structure_steps * step, structure_steps, 1e3 * step, steps * n / speed + structure_steps * step);
+                    structure_steps * step, structure_steps, 1e3 * step, work.total / speed + structure_steps * step);
       }
   }
 } // namespace floe::cases
