@@ -789,25 +789,32 @@ FREQUENCIES = (("dominant frequency of Fx (Welch; ± resolution/2)", Run.dominan
 
 
 def plot_frequency_vs_speed(runs, folder, fits):
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    """frequency_vs_speed.png: left, the load cycle's frequency (Welch's and the periodogram's)
+    against the drift speed with the model tests' and the study's lines; right, the breaking
+    events', some twenty times higher, which would flatten the others on one scale."""
+    fig, (cycle, events) = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw={"width_ratios": [1.4, 1]})
     v_max = max(r.drift_speed for r in runs if r.drift_speed is not None) * 1.15
     line = np.array([0.0, v_max])
     for (label, which, marker, colour, short), fit in zip(FREQUENCIES, fits):
+        ax = events if short == "events" else cycle
         v, f, sigma = frequency_points(runs, which)
         if v.size:
             ax.errorbar(v, f, yerr=sigma, fmt=marker, color=colour, capsize=3, label=label)
         if fit:
             ax.plot(line, fit[0] * line, color=colour, lw=1,
                     label=f"fit to the {short}: k = {number(fit[0], 3)} ± {number(fit[1], 2)} Hz per m/s")
-    ax.plot(line, MODEL_TESTS_HZ_PER_M_S * line, "k--", lw=1, label=f"model tests: {MODEL_TESTS_HZ_PER_M_S} Hz per m/s")
-    ax.plot(line, STUDY_DEM_HZ_PER_M_S * line, "k:", lw=1, label=f"study's DEM: {STUDY_DEM_HZ_PER_M_S} Hz per m/s")
-    ax.set_xlim(0, v_max)
-    ax.set_ylim(bottom=0)
-    ax.set_xlabel("drift speed v [m/s]")
-    ax.set_ylabel("ice-load frequency f [Hz]")
-    ax.set_title("Ice-load frequency against drift speed")
-    ax.legend(fontsize=8, loc="upper left")
-    ax.grid(alpha=0.3)
+    cycle.plot(line, MODEL_TESTS_HZ_PER_M_S * line, "k--", lw=1, label=f"model tests: {MODEL_TESTS_HZ_PER_M_S} Hz per m/s")
+    cycle.plot(line, STUDY_DEM_HZ_PER_M_S * line, "k:", lw=1, label=f"study's DEM: {STUDY_DEM_HZ_PER_M_S} Hz per m/s")
+    cycle.set_title("The load cycle")
+    events.set_title("The breaking events in Fx")
+    for ax in (cycle, events):
+        ax.set_xlim(0, v_max)
+        ax.set_ylim(bottom=0)
+        ax.set_xlabel("drift speed v [m/s]")
+        ax.set_ylabel("frequency f [Hz]")
+        ax.legend(fontsize=8, loc="upper left")
+        ax.grid(alpha=0.3)
+    fig.suptitle("Ice-load frequency against drift speed")
     fig.tight_layout()
     save(fig, os.path.join(folder, "frequency_vs_speed.png"))
 
@@ -1008,9 +1015,9 @@ def write_across_runs(runs, folder):
             "Welch's (the window over 4, so about 4 cycles per segment with 10 in the window) or the "
             "periodogram's (1 / the window).",
             "\n".join(fit_text(label, fit) for (label, *_), fit in zip(FREQUENCIES, fits)),
-            "![frequency_vs_speed.png](frequency_vs_speed.png)\n\n*The dominant (Welch), the periodogram's and "
-            "the breaking-event frequency of Fx against drift speed, the fitted lines through the origin, and the "
-            "model tests' and the study's ratios.*",
+            "![frequency_vs_speed.png](frequency_vs_speed.png)\n\n*Left: the load cycle's frequency, Welch's "
+            "dominant and the periodogram's peak of Fx, against drift speed, the fitted lines through the origin, "
+            "and the model tests' and the study's ratios; right: the breaking events' frequency.*",
             "## Load statistics against drift speed",
             "![statistics_vs_speed.png](statistics_vs_speed.png)\n\n*Mean, standard deviation and maximum of Fx "
             "and Fz against drift speed with their uncertainties; open diamonds: the study's values at 0.08 and "
