@@ -145,12 +145,7 @@ namespace floe::cases
       std::printf("\n");
     }
 
-    /// The particle-steps of the run: today's particles for every step, unless a window is fed
-    /// at its back. Then the ice it feeds drifts on past the cone (beside it, and broken under
-    /// it) until its front reaches the clearance line, so the count grows with the ice's length
-    /// L + min(d, D) / L, d the drift and D the front's distance to the clearance line, summed
-    /// over the steps of the drift schedule. (Rubble and the channel the cone cuts change the
-    /// count by a few percent, which this leaves out.) Also gives the count at the end.
+    /// The particle-steps a run will take, and the particles at its end.
     struct ParticleSteps
     {
       double total = 0.0; ///< over the run [-]
@@ -158,6 +153,12 @@ namespace floe::cases
       double fill_drift = 0.0; ///< D [m]; 0 without a fed window
     };
 
+    /// The particles of t = 0 for every step, unless a window is fed at its back. Then the ice it
+    /// feeds drifts on past the cone (beside it, and broken under it) until its front reaches the
+    /// clearance line, so the count grows as the ice's length, n (L + min(d, D)) / L with L the
+    /// window's length, d the drift and D the front's distance to the clearance line, summed over
+    /// the steps of the drift schedule. (Rubble and the channel the cone cuts change the count by
+    /// a few percent, which this leaves out.)
     ParticleSteps
     expected_particle_steps(const Scene &scene, const Simulation &simulation, const double steps)
     {
