@@ -206,7 +206,7 @@ class Run:
     def periodogram_frequency(self):
         """The highest peak of Fx's periodogram over the analysis window, from forces.csv
         (load_period.py), with half its resolution (1 / the window) as its uncertainty, as an
-        estimate; None without a window, a drift speed or forces."""
+        estimate; None without a window, a drift speed, forces or 16 rows of them in the window."""
         return self._periodogram_frequency
 
     @functools.cached_property
@@ -214,7 +214,10 @@ class Run:
         start, speed = self.window.get("start_s"), self.window.get("drift_speed_m_per_s")
         if start is None or not speed or not any(os.path.exists(self.path(n)) for n in FORCE_FILES):
             return None
-        p = load_period(self.folder, start, speed)
+        try:
+            p = load_period(self.folder, start, speed)
+        except ValueError:  # a window too short for a periodogram
+            return None
         return {"value": p["frequency_Hz"], "uncertainty": p["resolution_Hz"] / 2}
 
     def load_cycles(self):
