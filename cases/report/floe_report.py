@@ -33,7 +33,6 @@ Needs numpy and matplotlib: run it with Debian's /usr/bin/python3.
 import argparse
 import csv
 import functools
-import gzip
 import json
 import math
 import os
@@ -45,7 +44,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402 (after the backend is chosen)
 import numpy as np  # noqa: E402
 
-from load_period import load_period  # noqa: E402
+from force_series import open_series, series_path  # noqa: E402
+from load_period import load_cycle  # noqa: E402
 
 COMPONENTS = ("Fx", "Fy", "Fz")
 STATISTICS = ("max", "min", "mean", "std")
@@ -55,7 +55,6 @@ STUDY_STATISTICS = {
     0.08: {"Fx": (41.24, -0.36, 8.17, 6.14), "Fy": (21.31, -20.90, -1.20, 4.92), "Fz": (30.53, -3.08, 7.52, 5.26)},
     0.20: {"Fx": (57.62, -0.64, 13.58, 8.08), "Fy": (24.89, -25.00, -0.10, 5.19), "Fz": (39.21, -1.42, 10.90, 6.20)},
 }
-FORCE_FILES = ("forces.csv", "forces.csv.gz")
 SPEED_TOLERANCE = 1e-6  # a run's drift speed "is" a study speed within this [m/s]
 MODEL_TESTS_HZ_PER_M_S = 9.56  # dominant ice-load frequency over drift speed, model tests
 STUDY_DEM_HZ_PER_M_S = 7.15  # the same, the study's DEM
@@ -128,13 +127,10 @@ def read_parameters(path):
 
 def read_csv(path):
     """The columns of a CSV file with a header row as {name: array} (floats, or text where a column
-    is not numeric), from path or else its gzipped copy path.gz (as validation/ keeps the long
-    series); None when both are absent."""
-    if not os.path.isfile(path):
-        if not os.path.isfile(path + ".gz"):
-            return None
-        path += ".gz"
-    with (gzip.open if path.endswith(".gz") else open)(path, "rt", newline="", encoding="utf-8") as f:
+    is not numeric), from path or else its gzipped copy path.gz; None when both are absent."""
+    if series_path(path) is None:
+        return None
+    with open_series(path) as f:
         rows = list(csv.reader(f))
     if not rows:
         return None
@@ -211,11 +207,11 @@ class Run:
 
     @functools.cached_property
     def _periodogram_frequency(self):
-        start, speed = self.window.get("start_s"), self.window.get("drift_speed_m_per_s")
-        if start is None or not speed or not any(os.path.exists(self.path(n)) for n in FORCE_FILES):
+        start, speed, forces = self.window.get("start_s"), self.window.get("drift_speed_m_per_s"), self.csv("forces.csv")
+        if start is None or not speed or forces is None:
             return None
         try:
-            p = load_period(self.folder, start, speed)
+            p = load_cycle(forces["t_s"], forces["Fx_N"], start, speed)
         except ValueError:  # a window too short for a periodogram
             return None
         return {"value": p["frequency_Hz"], "uncertainty": p["resolution_Hz"] / 2}
@@ -649,10 +645,15 @@ def ratio_section(run):
     return text
 
 
+def hcp_thickness(diameter, layers):
+    """The thickness h [m] of an HCP sheet of layers layers of spheres of diameter [m]."""
+    return diameter * (1 + (layers - 1) * math.sqrt(2.0 / 3.0))
+
+
 def ice_thickness(run):
-    """The HCP sheet's thickness h = d (1 + (layers - 1) sqrt(2/3)) [m] from scene.prm; None without."""
+    """The sheet's thickness h [m] from scene.prm; None without its particle diameter and layers."""
     d, layers = run.float_parameter("Ice/particle diameter"), run.float_parameter("Ice/layers")
-    return d * (1 + (layers - 1) * math.sqrt(2.0 / 3.0)) if d and layers else None
+    return hcp_thickness(d, layers) if d and layers else None
 
 
 def depth_bands_section(run):

@@ -69,15 +69,14 @@ def autocorrelation_period(t, x, speed):
     return lags[k], correlation[k]
 
 
-def load_period(folder, t0, speed):
-    """The load cycle of Fx from t0 to the run's last complete row: {from_s, to_s, frequency_Hz
-    (the periodogram's highest peak), resolution_Hz, peaks [(Hz, relative power)], period_s and
-    correlation (the autocorrelation's)}."""
-    t, fx = fx_series(folder)
+def load_cycle(t, fx, t0, speed):
+    """The load cycle of Fx(t) from t0 on: {from_s, to_s, frequency_Hz (the periodogram's highest
+    peak), resolution_Hz, peaks [(Hz, relative power)], period_s and correlation (the
+    autocorrelation's)}; ValueError with fewer than 16 samples."""
     kept = t >= t0
     t, x = t[kept], fx[kept]
     if t.size < 16:
-        raise ValueError(f"{folder}: fewer than 16 rows of forces after t = {t0} s")
+        raise ValueError(f"fewer than 16 rows of forces after t = {t0} s")
     peaks, resolution = periodogram_peaks(t, x, speed)
     lag, correlation = autocorrelation_period(t, x, speed)
     return {"from_s": float(t[0]), "to_s": float(t[-1]), "frequency_Hz": float(peaks[0][0]),
@@ -103,7 +102,10 @@ def main(argv):
     speed = float(options[-1].split("=", 1)[1]) if options else run_speed(folder)
     if not speed or speed <= 0:
         sys.exit(f"load_period.py: {folder} has no drift speed in summary.json: give --speed=V (m/s, > 0)")
-    p = load_period(folder, t0, speed)
+    try:
+        p = load_cycle(*fx_series(folder), t0, speed)
+    except ValueError as e:
+        sys.exit(f"load_period.py: {folder}: {e}")
     print(f"Fx over {p['from_s']:.3f} to {p['to_s']:.3f} s at {speed:g} m/s, resolution {p['resolution_Hz']:.3f} Hz: "
           "periodogram peaks " + ", ".join(f"{f:.3f} Hz ({power:.2f})" for f, power in p["peaks"]))
     low, high = (d / speed for d in AUTOCORRELATION_DRIFT_PER_CYCLE_M)

@@ -25,7 +25,6 @@ with the cone's profile; and prints the tables. OUT_DIR defaults to RUN_DIR. Nee
 """
 import argparse
 import csv
-import gzip
 import math
 import os
 import xml.etree.ElementTree as ElementTree
@@ -34,7 +33,8 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from floe_report import read_parameters
+from floe_report import hcp_thickness, read_parameters
+from force_series import open_series
 
 GRAVITY = 9.81  # [m/s^2], physics.md section 1
 # The piece length classes of the table and the figure, in ice thicknesses.
@@ -102,7 +102,7 @@ class Scene:
     def __init__(self, folder):
         v = read_parameters(os.path.join(folder, "scene.prm"))
         diameter, layers = float(v["Ice/particle diameter"]), int(v["Ice/layers"])
-        self.thickness = diameter * (1 + (layers - 1) * math.sqrt(2.0 / 3.0))
+        self.thickness = hcp_thickness(diameter, layers)
         self.ice_density = float(v["Ice/density"])
         self.water_density = float(v["Water/density"])
         self.cone_diameter = float(v["Structure/waterline diameter"])
@@ -155,9 +155,7 @@ CRACK_CLASSES = [(-math.inf, 0), (0, 2), (2, 5), (5, 10), (10, math.inf)]
 def crack_distances(folder, scene, t0, t1):
     """(distance from the cone's waterline circle in plan / h, mode) of each bond broken from t0
     to t1 (cracks.csv(.gz)); negative inside the circle."""
-    path = os.path.join(folder, "cracks.csv.gz")
-    path = path if os.path.exists(path) else os.path.join(folder, "cracks.csv")
-    with (gzip.open if path.endswith(".gz") else open)(path, "rt") as f:
+    with open_series(os.path.join(folder, "cracks.csv")) as f:
         rows = [r for r in csv.DictReader(f) if t0 <= float(r["t_s"]) <= t1]
     r = np.array([math.hypot(float(c["x_m"]), float(c["y_m"])) for c in rows])
     return (r - scene.cone_diameter / 2) / scene.thickness, np.array([c["mode"] for c in rows])

@@ -35,11 +35,12 @@ for file in $figures; do
 done
 printed=$(awk -F'|' '$2 ~ /^ *Fx *$/ && $3 ~ /this run/ { split($6, e, " ± "); gsub(/ /, "", e[1]); print e[1] }' \
   "$run/report.md")
-expected=$(printf '%.4g' "$(jq '.forces.Fx.mean.value' "$run/summary.json")")
+mean=$(jq '.forces.Fx.mean.value' "$run/summary.json")
+expected=$(printf '%.4g' "$mean")
 echo "Fx mean: report.md $printed, summary.json $expected"
 [ -n "$printed" ] && [ "$printed" = "$expected" ] || exit 1
 # The depth bands split the load the cone takes: their Fx means sum to the run's (printed %.3g).
 banded=$(awk -F'|' '$2 ~ /\*\*all\*\*/ { gsub(/ /, "", $3); print $3 }' "$run/report.md")
-expected=$(printf '%.3g' "$(jq '.forces.Fx.mean.value' "$run/summary.json")")
+expected=$(printf '%.3g' "$mean")
 echo "Fx mean over the depth bands: report.md $banded, summary.json $expected"
 [ -n "$banded" ] && [ "$banded" = "$expected" ]
