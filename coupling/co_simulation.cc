@@ -90,6 +90,7 @@ namespace floe::coupling
       TimerOutput::Scope scope(timer_, "structure");
       structure_->advance(load);
     }
+    account_.end_window(*structure_);
     {
       TimerOutput::Scope scope(timer_, "mapping");
       structure_->surface_motion(displacement_, velocity_);

@@ -2,11 +2,24 @@
 
 #include "dem/input_error.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace floe::coupling
 {
+  namespace
+  {
+    std::string
+    joules(const double energy)
+    {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.4g J", energy);
+      return text;
+    }
+  } // namespace
+
   void
   InterfaceAccount::add_step(const std::vector<dem::Vec3> &vertex_loads,
                              const std::vector<dem::Vec3> &vertex_velocities, const double dt)
@@ -15,6 +28,20 @@ namespace floe::coupling
     for (std::size_t v = 0; v < vertex_loads.size(); ++v)
       power += vertex_loads[v].dot(vertex_velocities[v]);
     work_dem_side_ += power * dt;
+    work_in_window_ += power * dt;
+  }
+
+  void
+  InterfaceAccount::end_window(const structure::Structure &structure)
+  {
+    const double structure_work = structure.energy().external_work;
+    const double structure_side = std::abs(structure_work - structure_work_);
+    crossed_dem_side_ += std::abs(work_in_window_);
+    crossed_structure_side_ += structure_side;
+    if (work_in_window_ != 0.0 || structure_side != 0.0)
+      ++loaded_windows_;
+    structure_work_ = structure_work;
+    work_in_window_ = 0.0;
   }
 
   InterfaceEnergy
@@ -43,17 +70,23 @@ namespace floe::coupling
     for (std::size_t v = 0; v < displacement.size(); ++v)
       if (!displacement[v].allFinite() || !velocity[v].allFinite())
         fail("the structure's motion is not finite");
-    // The structure cannot hold more energy than the ice gave it, and the ice's work seen from
-    // the two sides of the interface may differ by the lag of one window, not by its own size.
-    const InterfaceEnergy e = energy(structure);
-    const double held = e.structure_kinetic + e.structure_strain;
-    if (held > 1.001 * e.work_by_ice_structure_side + energy_floor)
-      fail("the structure holds " + std::to_string(held) + " J but was given " +
-           std::to_string(e.work_by_ice_structure_side) + " J (energy growing without input)");
-    const double work = std::max(std::abs(e.work_by_ice_dem_side), std::abs(e.work_by_ice_structure_side));
-    if (std::abs(e.mismatch()) > 0.5 * work + energy_floor)
-      fail("the ice's work on the structure is " + std::to_string(e.work_by_ice_dem_side) +
-           " J seen from the DEM but " + std::to_string(e.work_by_ice_structure_side) +
-           " J seen from the structure");
+    // The structure cannot hold more energy than the ice gave it (beyond round-off), and the
+    // ice's work seen from the two sides of the interface may differ by a window's lag, not by a
+    // large share of what crossed.
+    const InterfaceEnergy e    = energy(structure);
+    const double          held = e.structure_kinetic + e.structure_strain;
+    if (held > e.work_by_ice_structure_side + 1e-3 * crossed_structure_side_)
+      fail("the structure holds " + joules(held) + " but was given " + joules(e.work_by_ice_structure_side) +
+           " (energy growing without input)");
+    if (loaded_windows_ < windows_before_judging)
+      return;
+    const double crossed = std::max(crossed_dem_side_, crossed_structure_side_);
+    if (std::abs(e.mismatch()) > work_tolerance * crossed)
+      fail("the ice's work on the structure is " + joules(e.work_by_ice_dem_side) + " seen from the DEM but " +
+           joules(e.work_by_ice_structure_side) + " seen from the structure: the interface " +
+           (e.mismatch() < 0.0 ? "made " : "lost ") + joules(std::abs(e.mismatch())) + ", " +
+           std::to_string(std::lround(100.0 * std::abs(e.mismatch()) / crossed)) + " % of the " + joules(crossed) +
+           " that crossed it (at most " + std::to_string(std::lround(100 * work_tolerance)) +
+           " % may): the exchange window is too long for the structure's response to the ice");
   }
 } // namespace floe::coupling

@@ -4,9 +4,11 @@
 // measured on both sides: on the DEM side as the sum over DEM steps of vertex load . vertex
 // velocity dt, on the structure side by its integrator. Serial staggering lags the load by one
 // window, so the two differ by that lag, not by their own size; and the structure can never hold
-// more energy than the ice gave it. A run that breaks either bound, or whose motion is no longer
-// finite, is unstable: check() stops it with dem::InstabilityError saying which bound and what
-// to change.
+// more energy than the ice gave it. Both bounds are shares of the energy that has crossed the
+// interface (each window's work, whatever its sign, summed), so they act on a small scene's
+// microjoules as on a large one's joules. A run that breaks either bound, or whose motion is no
+// longer finite, is unstable: check() stops it with dem::InstabilityError saying which bound and
+// what to change.
 #include "dem/checkpoint.h"
 #include "dem/vector.h"
 #include "structure/structure_model.h"
@@ -34,6 +36,9 @@ namespace floe::coupling
     /// [m/s] over @p dt [s].
     void add_step(const std::vector<dem::Vec3> &vertex_loads, const std::vector<dem::Vec3> &vertex_velocities,
                   double dt);
+    /// Closes an exchange window once @p structure has advanced under its load: the window's
+    /// work, seen from either side, joins the energy that has crossed the interface.
+    void end_window(const structure::Structure &structure);
 
     /// Both sides' work and the structure's energies now.
     InterfaceEnergy energy(const structure::Structure &structure) const;
@@ -44,11 +49,30 @@ namespace floe::coupling
     void check(const structure::Structure &structure, const std::vector<dem::Vec3> &displacement,
                const std::vector<dem::Vec3> &velocity, double time, unsigned int steps_per_exchange) const;
 
-    void archive_state(dem::StateArchive &archive) { archive(work_dem_side_); }
+    void archive_state(dem::StateArchive &archive)
+    {
+      archive(work_dem_side_);
+      archive(work_in_window_);
+      archive(structure_work_);
+      archive(crossed_dem_side_);
+      archive(crossed_structure_side_);
+      archive(loaded_windows_);
+    }
+
+    /// The share of the energy that crossed the interface by which its two sides' accounts of
+    /// the ice's work may differ: a coupling that makes or loses more than this at the interface
+    /// does not give the structure's response.
+    static constexpr double work_tolerance = 0.25;
+    /// Windows with a load before the two sides are compared: the first contact's lag of one
+    /// window is then a smaller share of what crossed.
+    static constexpr unsigned long windows_before_judging = 4;
 
   private:
-    static constexpr double energy_floor = 1e-2; ///< [J], below which nothing is judged
-
-    double work_dem_side_ = 0.0;
+    double        work_dem_side_          = 0.0; ///< [J]
+    double        work_in_window_         = 0.0; ///< [J], DEM side, over the window now
+    double        structure_work_         = 0.0; ///< [J], structure side, at the last window's end
+    double        crossed_dem_side_       = 0.0; ///< [J], sum over the windows of |their work|
+    double        crossed_structure_side_ = 0.0; ///< [J], the same seen from the structure
+    unsigned long loaded_windows_         = 0;   ///< windows in which either side did work
   };
 } // namespace floe::coupling

@@ -42,16 +42,21 @@ namespace
     return p;
   }
 
+  /// The sphere thrown at @p speed [m/s] against the cone of @p p.
   Impact
-  throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange)
+  throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange,
+               const double speed = sphere_speed)
   {
     const auto cone = structure::Structure::make(p);
     dem::ParticleStore particles;
-    // At the waterline, 1 mm off the 55-degree wall along its normal.
+    // At the waterline, 1 mm off the 55-degree wall along its normal at 1 m/s, closer in
+    // proportion when slower; the run lasts as much longer as the Hertz contact, v^(-1/5).
     const double slope = p.cone.cone_angle_degrees * M_PI / 180.0;
-    const Vec3 start(-0.5 * p.cone.waterline_diameter - (sphere_radius + 1e-3) / std::sin(slope), 0.0, 0.0);
+    const double gap   = 1e-3 * speed / sphere_speed;
+    const double end   = duration * std::pow(sphere_speed / speed, 0.2);
+    const Vec3 start(-0.5 * p.cone.waterline_diameter - (sphere_radius + gap) / std::sin(slope), 0.0, 0.0);
     particles.add(start, sphere_radius, 900.0, 0);
-    particles.velocity[0] = Vec3(sphere_speed, 0.0, 0.0);
+    particles.velocity[0] = Vec3(speed, 0.0, 0.0);
     dem::SystemParameters parameters;
     parameters.gravity   = Vec3::Zero();
     parameters.time_step = dt;
@@ -68,15 +73,15 @@ namespace
 
     const double mass = system.particles().mass[0];
     Vec3 impulse = Vec3::Zero();
-    while (system.time() < duration - 0.5 * dt)
+    while (system.time() < end - 0.5 * dt)
       {
         loop.step();
         impulse += loop.wall().total_force() * dt;
       }
     const Vec3 v = system.particles().velocity[0];
     EXPECT_EQ(loop.wall().n_contacts(), 0u) << "the sphere must have left the cone";
-    return {v, 0.5 * mass * (sphere_speed * sphere_speed - v.squaredNorm()),
-            mass * (Vec3(sphere_speed, 0, 0) - v), impulse, loop.energy()};
+    return {v, 0.5 * mass * (speed * speed - v.squaredNorm()), mass * (Vec3(speed, 0, 0) - v), impulse,
+            loop.energy()};
   }
 } // namespace
 
@@ -145,23 +150,44 @@ TEST(CoSimulation, ModalConeKeepsTheInterfaceEnergy)
               1e-9 * e.work_by_ice_structure_side);
 }
 
-TEST(CoSimulation, UnstableCouplingStopsWithTheBoundCrossed)
+TEST(CoSimulation, UnstableCouplingStopsWithTheBoundCrossedWhateverTheScaleOfItsEnergies)
 {
   // A cone a hundred times lighter than its sphere's contact can hold steady over a window of
-  // 40 steps: the lagged load pumps energy into it, and the loop says so.
+  // 40 steps: the lagged load pumps energy into it, and the loop says so, for a sphere of 0.24 J
+  // as for one of 24 microjoules, a hundred times slower (a small scene's energies, far below
+  // the 10 mJ the checks once ignored).
   structure::StructureParameters p = soft_cone(structure::StructureMode::elastic, 1.0e9);
   p.material.density = 10.0;
-  try
+  for (const double speed : {sphere_speed, 1e-2 * sphere_speed})
+    try
+      {
+        const Impact impact = throw_sphere(p, 40, speed);
+        ADD_FAILURE() << "the unstable run at " << speed << " m/s was not stopped: sphere lost "
+                      << impact.kinetic_loss << " J, work " << impact.energy.work_by_ice_dem_side << " / "
+                      << impact.energy.work_by_ice_structure_side << " J, structure holds "
+                      << impact.energy.structure_kinetic + impact.energy.structure_strain;
+      }
+    catch (const dem::InstabilityError &e)
+      {
+        const std::string message = e.what();
+        std::printf("%g m/s: %s\n", speed, message.c_str());
+        EXPECT_NE(message.find("steps per exchange"), std::string::npos);
+      }
+}
+
+TEST(CoSimulation, SteelConeExchangingEveryStepKeepsItsInterfaceWorkAtAnyScale)
+{
+  // The steel-dense soft cone exchanging every step passes the checks with both sides' work
+  // together at the small scale too: the checks are relative, not loose. (The light cone does
+  // not, even every step: its contact is faster than one DEM step can follow, the added-mass
+  // limit of a partitioned scheme.)
+  const structure::StructureParameters p = soft_cone(structure::StructureMode::elastic, 1.0e9);
+  for (const double speed : {sphere_speed, 1e-2 * sphere_speed})
     {
-      const Impact impact = throw_sphere(p, 40);
-      FAIL() << "the unstable run was not stopped: sphere lost " << impact.kinetic_loss << " J, work "
-             << impact.energy.work_by_ice_dem_side << " / " << impact.energy.work_by_ice_structure_side
-             << " J, structure holds " << impact.energy.structure_kinetic + impact.energy.structure_strain;
-    }
-  catch (const dem::InstabilityError &e)
-    {
-      const std::string message = e.what();
-      std::printf("%s\n", message.c_str());
-      EXPECT_NE(message.find("steps per exchange"), std::string::npos);
+      const Impact impact = throw_sphere(p, 1, speed);
+      const coupling::InterfaceEnergy &e = impact.energy;
+      EXPECT_GT(e.work_by_ice_dem_side, 0.0) << speed;
+      EXPECT_NEAR(e.work_by_ice_structure_side, e.work_by_ice_dem_side, 0.03 * e.work_by_ice_dem_side) << speed;
+      EXPECT_NEAR(e.work_by_ice_dem_side, impact.kinetic_loss, 0.03 * impact.kinetic_loss) << speed;
     }
 }
