@@ -34,7 +34,7 @@ namespace floe::coupling
   void
   InterfaceAccount::end_window(const structure::Structure &structure)
   {
-    const double structure_work = structure.energy().external_work;
+    const double structure_work = structure.external_work();
     const double structure_side = std::abs(structure_work - structure_work_);
     crossed_dem_side_ += std::abs(work_in_window_);
     crossed_structure_side_ += structure_side;

@@ -224,6 +224,7 @@ namespace floe::structure
           return {};
         return {integrator_->kinetic_energy(), integrator_->strain_energy(), integrator_->external_work()};
       }
+      double external_work() const override { return integrator_ ? integrator_->external_work() : 0.0; }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
       std::vector<double> natural_frequencies_in_air() const override { return fe_.frequencies_in_air; }
       std::vector<double> damping_ratios() const override { return fe_.rayleigh_ratios(fe_.modes.omega); }
@@ -326,6 +327,7 @@ namespace floe::structure
       {
         return {integrator_.kinetic_energy(), integrator_.strain_energy(), external_work_};
       }
+      double external_work() const override { return external_work_; }
       std::vector<double> natural_frequencies() const override { return fe_.modes.frequencies_hz(); }
       std::vector<double> natural_frequencies_in_air() const override { return fe_.frequencies_in_air; }
       std::vector<double> damping_ratios() const override { return ratios_for(omega_); }

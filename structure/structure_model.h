@@ -69,6 +69,9 @@ namespace floe::structure
                                 std::vector<Eigen::Vector3d> &velocity) const;
 
     virtual StructureEnergy     energy() const { return {}; }
+    /// [J], energy().external_work without the kinetic and strain energies' matrix products: the
+    /// work of the loads so far, for an account kept every exchange.
+    virtual double              external_work() const { return 0.0; }
     /// [Hz], of the structure as it runs: in water, with the added mass, where the scene has water.
     virtual std::vector<double> natural_frequencies() const { return {}; }
     /// [Hz], the lowest modes without the water's added mass (solved on their own: the k-th
