@@ -26,6 +26,9 @@ namespace floe::coupling
     if (!structure_)
       return;
     structure_->set_time_step(parameters_.steps_per_exchange * system.time_step());
+    stability_ = assess_coupling_stability(system, wall(), *structure_);
+    if (parameters_.refuse_beyond_stability_bound)
+      stability_.check(parameters_.steps_per_exchange);
     map_.emplace(wall().vertices());
     structure_->surface_motion(displacement_, velocity_);
     map_->begin_window(displacement_, velocity_);

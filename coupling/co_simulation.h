@@ -14,6 +14,7 @@
 // Call order: construct after dem::System::initialize() (the DEM's time step is then fixed), then
 // step() for each DEM step; archive_state() with each checkpoint.
 #include "coupling/coupling_parameters.h"
+#include "coupling/coupling_stability.h"
 #include "coupling/interface_energy.h"
 #include "coupling/surface_map.h"
 #include "dem/checkpoint.h"
@@ -37,7 +38,9 @@ namespace floe::coupling
     /// @p system holds the structure's surface as its wall @p wall_index (a TriangleMeshWall
     /// with the structure's surface vertices). @p structure: the structure behind that wall, or
     /// nullptr for a rigid surface without one; an elastic or modal structure gets its time step
-    /// here (steps per exchange x the DEM's), so it must not have one yet. The phases' wall time
+    /// here (steps per exchange x the DEM's), so it must not have one yet, and its exchange is
+    /// assessed against the stability bound (refused beyond it, unless @p parameters allow it:
+    /// dem::InputError). The phases' wall time
     /// goes to @p timer's sections "dem", "mapping" and "structure"; @p timer must outlive the loop.
     CoSimulation(dem::System &system, std::size_t wall_index, structure::Structure *structure,
                  const CouplingParameters &parameters, dealii::TimerOutput &timer);
@@ -52,6 +55,9 @@ namespace floe::coupling
     /// Whether a structure moves with the ice (elastic or modal); false: the DEM alone.
     bool flexible() const { return structure_ != nullptr; }
     unsigned int steps_per_exchange() const { return parameters_.steps_per_exchange; }
+    /// The explicit exchange's stability, assessed at construction (a flexible structure only;
+    /// beyond the bound the constructor threw dem::InputError unless the parameters allow it).
+    const CouplingStability &stability() const { return stability_; }
     /// The interface's energy account; zero when not flexible().
     InterfaceEnergy              energy() const;
     const dem::TriangleMeshWall &wall() const;
@@ -70,6 +76,7 @@ namespace floe::coupling
     dealii::TimerOutput       &timer_;
     std::optional<SurfaceMap>  map_;
     InterfaceAccount           account_;
+    CouplingStability          stability_;
     unsigned int               step_in_window_ = 0;
     unsigned long              n_exchanges_    = 0;
     std::vector<dem::Vec3>     positions_, velocities_, displacement_, velocity_;

@@ -107,6 +107,7 @@ namespace floe::dem
     Vec3               total_force() const { return total_force_; }   ///< on the wall [N]
     Vec3               total_moment() const { return total_moment_; } ///< about 0 [N m]
     const std::string &name() const { return name_; }
+    const InteractionProperties &interaction() const { return interaction_; } ///< with the particles
 
     const std::vector<Vec3>     &vertices() const { return vertices_; }                 ///< [m]
     const std::vector<Vec3>     &vertex_velocities() const { return vertex_velocities_; } ///< [m/s]

@@ -43,17 +43,15 @@ namespace
   }
 
   /// The sphere thrown at @p speed [m/s] against the cone of @p p.
-  Impact
-  throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange,
-               const double speed = sphere_speed)
+  /// The sphere's scene: the sphere at @p speed [m/s] off the waterline of the cone @p cone.
+  dem::System
+  sphere_scene(const structure::Structure &cone, const structure::StructureParameters &p, const double speed)
   {
-    const auto cone = structure::Structure::make(p);
     dem::ParticleStore particles;
     // At the waterline, 1 mm off the 55-degree wall along its normal at 1 m/s, closer in
     // proportion when slower; the run lasts as much longer as the Hertz contact, v^(-1/5).
     const double slope = p.cone.cone_angle_degrees * M_PI / 180.0;
     const double gap   = 1e-3 * speed / sphere_speed;
-    const double end   = duration * std::pow(sphere_speed / speed, 0.2);
     const Vec3 start(-0.5 * p.cone.waterline_diameter - (sphere_radius + gap) / std::sin(slope), 0.0, 0.0);
     particles.add(start, sphere_radius, 900.0, 0);
     particles.velocity[0] = Vec3(speed, 0.0, 0.0);
@@ -64,12 +62,24 @@ namespace
     dem::System system(std::move(particles), dem::MaterialTable({ice}, {1.0, 0.0, 0.0}), parameters);
     // Elastic, frictionless: the interface's energy is exact.
     system.add_wall(dem::TriangleMeshWall(coupling::structure_wall(
-      {cone->surface_vertices().begin(), cone->surface_vertices().end()}, cone->surface_triangles(),
+      {cone.surface_vertices().begin(), cone.surface_vertices().end()}, cone.surface_triangles(),
       structure::ElasticMaterial{}, // steel, the wall's contact stiffness whatever the cone's modulus
       {1.0, 0.0, 0.0}, Vec3::Zero())));
     system.initialize();
+    return system;
+  }
+
+  /// The sphere thrown at @p speed [m/s] against the cone of @p p, exchanging every
+  /// @p steps_per_exchange steps; @p refuse: whether a window beyond the stability bound is refused.
+  Impact
+  throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange,
+               const double speed = sphere_speed, const bool refuse = true)
+  {
+    const auto             cone   = structure::Structure::make(p);
+    dem::System            system = sphere_scene(*cone, p, speed);
+    const double           end    = duration * std::pow(sphere_speed / speed, 0.2);
     dealii::TimerOutput    timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
-    coupling::CoSimulation loop(system, 0, cone.get(), {steps_per_exchange}, timer);
+    coupling::CoSimulation loop(system, 0, cone.get(), {steps_per_exchange, refuse}, timer);
 
     const double mass = system.particles().mass[0];
     Vec3 impulse = Vec3::Zero();
@@ -161,7 +171,7 @@ TEST(CoSimulation, UnstableCouplingStopsWithTheBoundCrossedWhateverTheScaleOfIts
   for (const double speed : {sphere_speed, 1e-2 * sphere_speed})
     try
       {
-        const Impact impact = throw_sphere(p, 40, speed);
+        const Impact impact = throw_sphere(p, 40, speed, false);
         ADD_FAILURE() << "the unstable run at " << speed << " m/s was not stopped: sphere lost "
                       << impact.kinetic_loss << " J, work " << impact.energy.work_by_ice_dem_side << " / "
                       << impact.energy.work_by_ice_structure_side << " J, structure holds "
@@ -190,4 +200,104 @@ TEST(CoSimulation, SteelConeExchangingEveryStepKeepsItsInterfaceWorkAtAnyScale)
       EXPECT_NEAR(e.work_by_ice_structure_side, e.work_by_ice_dem_side, 0.03 * e.work_by_ice_dem_side) << speed;
       EXPECT_NEAR(e.work_by_ice_dem_side, impact.kinetic_loss, 0.03 * impact.kinetic_loss) << speed;
     }
+}
+
+TEST(CouplingStability, StaggeredContactGrowsOnlyWhereAPartitionedSchemeIsKnownToFail)
+{
+  constexpr double contact_time = 1.0, step = 0.01 * contact_time, zeta_ice = 0.59; // e = 0.1
+  // A structure a million times the sphere is a rigid wall: nothing grows.
+  EXPECT_LT(coupling::staggered_contact_growth(1e6, 0.0, contact_time, step, 1), 1e-5);
+  // An undamped contact gains the energy the lag adds, in proportion to the structure's motion,
+  // 1 / mu, at a short window ...
+  const double heavy = coupling::staggered_contact_growth(100.0, 0.0, contact_time, step, 1);
+  const double light = coupling::staggered_contact_growth(10.0, 0.0, contact_time, step, 1);
+  EXPECT_GT(heavy, 0.0);
+  EXPECT_NEAR(light / heavy, 10.0, 0.5);
+  // ... and more over a longer one.
+  EXPECT_GT(coupling::staggered_contact_growth(10.0, 0.0, contact_time, step, 10), 5.0 * light);
+  // The ice's damped contact does not grow on a structure as heavy as the ice in contact, at
+  // any window from one step to twice the contact time ...
+  for (const unsigned int n : {1u, 2u, 5u, 10u, 20u, 50u, 100u, 200u})
+    EXPECT_LT(coupling::staggered_contact_growth(1.0, zeta_ice, contact_time, step, n), 1e-4) << n;
+  // ... and more than doubles per contact on one a hundred times lighter, at every window: the
+  // added-mass instability, which no shorter window cures.
+  for (const unsigned int n : {1u, 2u, 5u, 10u})
+    EXPECT_GT(coupling::staggered_contact_growth(0.01, zeta_ice, contact_time, step, n), 1.0) << n;
+}
+
+namespace
+{
+  /// The explicit exchange's stability for the sphere on the cone of @p p, exchanging every
+  /// @p steps_per_exchange steps, as the loop assesses it.
+  coupling::CouplingStability
+  stability(const structure::StructureParameters &p, const unsigned int steps_per_exchange)
+  {
+    const auto             cone   = structure::Structure::make(p);
+    dem::System            system = sphere_scene(*cone, p, sphere_speed);
+    dealii::TimerOutput    timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+    coupling::CoSimulation loop(system, 0, cone.get(), {steps_per_exchange, false}, timer);
+    std::printf("density %g, %s, every %u steps: %s\n", p.material.density, structure::to_string(p.mode).c_str(),
+                steps_per_exchange, loop.stability().describe(steps_per_exchange).c_str());
+    return loop.stability();
+  }
+
+  /// The message of the dem::InputError the loop refuses the sphere's scene with ("" if it runs).
+  std::string
+  refusal(const structure::StructureParameters &p, const unsigned int steps_per_exchange)
+  {
+    const auto          cone   = structure::Structure::make(p);
+    dem::System         system = sphere_scene(*cone, p, sphere_speed);
+    dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+    try
+      {
+        coupling::CoSimulation loop(system, 0, cone.get(), {steps_per_exchange}, timer);
+      }
+    catch (const dem::InputError &e)
+      {
+        return e.what();
+      }
+    return "";
+  }
+} // namespace
+
+TEST(CouplingStability, ModalConesApparentMassIsItsDensitys)
+{
+  // Over a window short against its modes, the modal cone moves as the mass its modes carry:
+  // mass-normalised shapes scale as rho^(-1/2), so the apparent mass goes as the density.
+  structure::StructureParameters p = soft_cone(structure::StructureMode::modal, 1.0e9);
+  const coupling::CouplingStability steel = stability(p, 1);
+  p.material.density = 10.0;
+  const coupling::CouplingStability light = stability(p, 1);
+  EXPECT_NEAR(steel.mass_ratio / light.mass_ratio, 785.0, 0.02 * 785.0);
+  // The sphere's ice, as its first layer on the surface: m / (2 sqrt(3) R^2).
+  EXPECT_NEAR(steel.ice_areal_mass, 900.0 * 4.0 / 3.0 * M_PI * std::pow(sphere_radius, 3) /
+                                      (2.0 * std::sqrt(3.0) * sphere_radius * sphere_radius), 1e-9);
+  EXPECT_TRUE(steel.within_bound());
+  EXPECT_FALSE(light.within_bound());
+}
+
+TEST(CouplingStability, LightConeIsRefusedAtAnyWindowALateOrASlowOnePastItsBound)
+{
+  structure::StructureParameters p = soft_cone(structure::StructureMode::elastic, 1.0e9);
+  EXPECT_EQ(refusal(p, 1), "") << "the steel-dense cone exchanging every step";
+  p.material.density = 10.0;
+  const std::string light = refusal(p, 1);
+  std::printf("%s\n", light.c_str());
+  EXPECT_NE(light.find("Coupling/steps per exchange = 1 "), std::string::npos);
+  EXPECT_NE(light.find("added-mass"), std::string::npos);
+  // Exchanging every 30 steps of 20 us, a quarter of the sphere's contact time (2.35 ms) is
+  // past: the structure answers the contact too late.
+  p = soft_cone(structure::StructureMode::elastic, 1.0e9);
+  const std::string late = refusal(p, 30);
+  std::printf("%s\n", late.c_str());
+  EXPECT_NE(late.find("at most 29 steps per exchange"), std::string::npos);
+  // The modal steel cone's highest mode (718 Hz) turns 2 rad in 22 steps, before the contact's bound.
+  p = soft_cone(structure::StructureMode::modal, 2.0e11);
+  const coupling::CouplingStability kept = stability(p, 22);
+  EXPECT_NEAR(kept.highest_frequency, 718.0, 8.0);
+  EXPECT_EQ(refusal(p, 22), "");
+  const std::string slow = refusal(p, 23);
+  std::printf("%s\n", slow.c_str());
+  EXPECT_NE(slow.find("at most 22 steps per exchange"), std::string::npos);
+  EXPECT_NE(slow.find("Structure/modes"), std::string::npos);
 }
