@@ -13,6 +13,16 @@ namespace floe::coupling
 {
   namespace
   {
+    /// Appends printf's text of @p format and @p args (each piece under 512 characters) to @p line.
+    template <typename... Args>
+    void
+    append(std::string &line, const char *format, const Args... args)
+    {
+      char piece[512];
+      std::snprintf(piece, sizeof piece, format, args...);
+      line += piece;
+    }
+
     /// The ice the sheet's edge presses on the surface, as the spheres it is made of: the surface
     /// vertices it meets are gathered into footprints a sphere's diameter apart, each footprint
     /// one sphere's load (a uniform pressure over its vertices' areas) and its ice's mass, so
@@ -134,16 +144,17 @@ namespace floe::coupling
 
   double
   staggered_contact_growth(const double mass_ratio, const double damping_ratio, const double contact_time,
-                           const double time_step, const unsigned int steps_per_exchange)
+                           const double time_step, const unsigned int steps_per_exchange, const bool load_ramped)
   {
     if (!(mass_ratio < HUGE_VAL) || !(contact_time < HUGE_VAL))
       return 0.0;
     // In the sphere's units (m = 1): k from t_c = pi sqrt(m / k); the structure a free mass mu.
     const double k = std::pow(M_PI / contact_time, 2), c = 2.0 * damping_ratio * std::sqrt(k);
     const double dt = time_step, window = steps_per_exchange * dt;
-    using State = Eigen::Matrix<double, 7, 1>; // the sphere's x, v, a; the surface's x, v at the window's ends
-    Eigen::Matrix<double, 7, 7> map;
-    for (int j = 0; j < 7; ++j)
+    // The sphere's x, v, a; the surface's x, v at the window's ends; the load the structure took last.
+    using State = Eigen::Matrix<double, 8, 1>;
+    Eigen::Matrix<double, 8, 8> map;
+    for (int j = 0; j < 8; ++j)
       {
         State s = State::Unit(j);
         double x = s[0], v = s[1], a = s[2], load = 0.0;
@@ -156,9 +167,11 @@ namespace floe::coupling
             v = half + 0.5 * dt * force, a = force;
             load -= force / steps_per_exchange;
           }
-        const double next_v = s[6] + window * load / mass_ratio;
-        const double next_x = s[5] + window * s[6] + 0.5 * window * window * load / mass_ratio;
-        map.col(j) << x, v, a, s[5], s[6], next_x, next_v;
+        // Newmark takes the load as the step's end value, trapezoidal with the last one.
+        const double acting = load_ramped ? 0.5 * (s[7] + load) : load;
+        const double next_v = s[6] + window * acting / mass_ratio;
+        const double next_x = s[5] + window * s[6] + 0.5 * window * window * acting / mass_ratio;
+        map.col(j) << x, v, a, s[5], s[6], next_x, next_v, load;
       }
     const double radius = map.eigenvalues().cwiseAbs().maxCoeff();
     return std::max(0.0, std::pow(radius, contact_time / window) - 1.0);
@@ -180,45 +193,45 @@ namespace floe::coupling
   std::string
   CouplingStability::describe(const unsigned int steps_per_exchange) const
   {
-    char line[2048]; // the longest line is under 800 characters
-    int  length = std::snprintf(line, sizeof line,
+    std::string line;
+    append(line,
                                 "coupling: exchange window %.3g s (%u DEM steps), %.3g of the ice's contact time %.3g s "
                                 "(at most %.3g; contact damping ratio %.2f)",
                                 window, steps_per_exchange, window / contact_time, contact_time, max_window_per_contact,
                                 damping_ratio);
     const double turn = 2.0 * M_PI * fastest_frequency() * window;
     if (highest_frequency > 0.0)
-      length += std::snprintf(line + length, sizeof line - length,
+      append(line,
                               "; the highest mode kept (%.4g Hz) turns %.3g rad per window (at most %.3g)", highest_frequency,
                               turn, max_mode_turn_per_window);
     else if (contact_time < HUGE_VAL)
-      length += std::snprintf(line + length, sizeof line - length,
+      append(line,
                               "; the contacts excite the elastic model up to 1 / (2 t_c) = %.4g Hz, which turns %.3g rad per "
                               "window", fastest_frequency(), turn);
     if (turn > accurate_turn_per_window)
-      length += std::snprintf(line + length, sizeof line - length,
+      append(line,
                               " (beyond %.3g rad the interface's work is off by about a quarter of the turn: expect %.0f %%)",
                               accurate_turn_per_window, 100.0 * turn / 4.0);
     if (contact_vertices == 0)
-      length += std::snprintf(line + length, sizeof line - length, "; the sheet's edge meets none of the surface");
+      append(line, "; the sheet's edge meets none of the surface");
     else
       {
-        length += std::snprintf(line + length, sizeof line - length,
+        append(line,
                                 "; the structure's apparent mass over a window is %.3g times the ice's in contact (%.3g "
                                 "kg/m^2 on %zu surface vertices in %zu sphere-sized footprints); the staggered contact "
                                 "grows %.3g %% per contact time (at most %.3g %%, ",
                                 mass_ratio, ice_areal_mass, contact_vertices, footprints, 100.0 * growth_per_contact,
                                 100.0 * max_growth_per_contact);
         if (longest_window_steps == 0)
-          length += std::snprintf(line + length, sizeof line - length, "which no window keeps at this apparent mass)");
+          append(line, "which no window keeps at this apparent mass)");
         else if (longest_window_steps >= max_steps_tried)
-          length += std::snprintf(line + length, sizeof line - length,
+          append(line,
                                   "which every window up to %u steps keeps at this apparent mass)", max_steps_tried);
         else
-          length += std::snprintf(line + length, sizeof line - length,
+          append(line,
                                   "which windows up to %u steps keep at this apparent mass)", longest_window_steps);
       }
-    std::snprintf(line + length, sizeof line - length, "%s",
+    append(line, "%s",
                   within_bound() ? "" : ": BEYOND the explicit exchange's stability bound");
     return line;
   }
@@ -232,20 +245,24 @@ namespace floe::coupling
                           " is beyond the explicit exchange's stability bound: " + describe(steps_per_exchange) + ". ";
     if (growth_per_contact > max_growth_per_contact && longest_window_steps == 0)
       message += "The ice in contact outweighs what the structure moves with over a window, at any window (the "
-                 "added-mass instability of a partitioned scheme): no window cures it; the structure must be "
-                 "heavier or stiffer at the waterline";
+                 "added-mass instability of a partitioned scheme): no window cures it; make the structure "
+                 "heavier or stiffer at the waterline (Structure/density, Structure/wall thickness, Structure/youngs "
+                 "modulus, Structure/top mass)";
     else
       {
         const double step = time_step;
-        unsigned int most = std::min(longest_window_steps,
-                                     static_cast<unsigned int>(max_window_per_contact * contact_time / step));
+        const auto   steps = [&](const double seconds) {
+          return static_cast<unsigned int>(std::min<double>(max_steps_tried, seconds / step));
+        };
+        unsigned int most = std::min(longest_window_steps, steps(max_window_per_contact * contact_time));
         if (highest_frequency > 0.0)
-          most = std::min(most, static_cast<unsigned int>(max_mode_turn_per_window / (2.0 * M_PI * highest_frequency * step)));
+          most = std::min(most, steps(max_mode_turn_per_window / (2.0 * M_PI * highest_frequency)));
         message += most > 0 ? "Exchange more often: at most " + std::to_string(most) +
                                 " steps per exchange (the structure's apparent mass is smaller over a shorter window, "
-                                "and is assessed again when the scene runs with it)"
+                                "and is assessed again when the scene runs with it), or take a shorter DEM step "
+                                "(Run/time step)"
                             : std::string("No window is within the bound");
-        if (highest_frequency > 0.0)
+        if (modes_kept > 1)
           message += ", or keep fewer modes (Structure/modes)";
       }
     message += " (Coupling/refuse beyond stability bound = false runs it anyway, under the run's energy checks)";
@@ -263,8 +280,12 @@ namespace floe::coupling
     const double log_e = std::log(wall.interaction().restitution);
     s.damping_ratio = std::abs(log_e) / std::sqrt(log_e * log_e + M_PI * M_PI);
     if (structure.mode() == structure::StructureMode::modal)
-      for (const double f : structure.natural_frequencies())
-        s.highest_frequency = std::max(s.highest_frequency, f);
+      {
+        const std::vector<double> f = structure.natural_frequencies(); // the kept modes first
+        const std::size_t kept = std::min(f.size(), structure.cost().dofs);
+        s.modes_kept           = kept;
+        s.highest_frequency    = kept ? *std::max_element(f.begin(), f.begin() + kept) : 0.0;
+      }
     if (particles.size() == 0)
       return s;
     double mass = 0.0, radius = 0.0;
@@ -280,7 +301,8 @@ namespace floe::coupling
     const double ice_to_structure = largest_ice_to_structure_mass(structure, patch);
     s.mass_ratio                  = ice_to_structure > 0.0 ? 1.0 / ice_to_structure : HUGE_VAL;
     const auto growth = [&](const unsigned int n) {
-      return staggered_contact_growth(s.mass_ratio, s.damping_ratio, s.contact_time, s.time_step, n);
+      return staggered_contact_growth(s.mass_ratio, s.damping_ratio, s.contact_time, s.time_step, n,
+                                      structure.mode() == structure::StructureMode::elastic);
     };
     const unsigned int n  = static_cast<unsigned int>(std::lround(s.window / s.time_step));
     s.growth_per_contact  = growth(n);

@@ -16,9 +16,14 @@
 // exactly as the loop is (velocity Verlet for the sphere against the surface interpolated over
 // the window, the structure a window ahead under the window's mean load), gives the growth of
 // the contact's motion per contact time: the bound is a doubling (the run's energy checks would
-// stop it within a few contacts). Undamped contacts grow slowly at any window (a few percent per
-// contact time, the energy the lag adds), which the run's checks watch; damped ice contacts do
-// not grow at all unless mu is below one and the window near the contact time, or mu below 0.1.
+// stop it within a few contacts). The modal model holds the window's load over the next; Newmark
+// (elastic) ramps it from the last one's, half a window more of lag, which the model takes too.
+// Undamped contacts grow slowly at any window (a few percent per contact time, the energy the
+// lag adds), which the run's checks watch; the ice's damped contacts (restitution 0.1) do not
+// grow at all while mu >= 1 (from one DEM step to twice the contact time, the tests), grow at
+// windows near the contact time below it, and at every window, one DEM step too, below about
+// 0.01. (The power iteration takes HHT's first step as Newmark's: with alpha > 0 its mu is up to
+// 11 % low, on the safe side.)
 // Apart from the model, the window must follow the load and the structure's fastest motion:
 // - at most a quarter of the ice's contact time: the structure answers each contact a window
 //   late, and over longer windows the interface's work goes wrong before anything grows (the
@@ -51,9 +56,12 @@ namespace floe::coupling
 
     double      window            = 0.0;      ///< the exchange window [s]
     double      time_step         = 0.0;      ///< the DEM's [s]
-    double      contact_time      = 0.0;      ///< of the ice on the surface, the DEM's t_c [s]
+    /// the scene's shortest contact time, the DEM's t_c (ice on ice or on a wall; the ice on the
+    /// structure's is a little longer: on the safe side) [s]
+    double      contact_time      = 0.0;
     double      damping_ratio     = 0.0;      ///< zeta of the ice's contact on the surface [-]
     double      highest_frequency = 0.0;      ///< of the modes kept [Hz]; 0: not a modal model
+    std::size_t modes_kept        = 0;        ///< by the modal model
     double      ice_areal_mass    = 0.0;      ///< sigma of the ice in contact [kg/m^2]
     double      mass_ratio        = HUGE_VAL; ///< mu: the structure's apparent mass to the ice's [-]
     std::size_t contact_vertices  = 0;        ///< surface vertices the sheet's edge meets
@@ -75,9 +83,10 @@ namespace floe::coupling
   /// The linear model's growth of a sphere's contact motion per contact time [-] (0: decays or
   /// keeps), exchanging every @p steps_per_exchange DEM steps of @p time_step, for a contact time
   /// @p contact_time [s], damping ratio @p damping_ratio and mass ratio @p mass_ratio (of the
-  /// structure's mass to the sphere's).
+  /// structure's mass to the sphere's); @p load_ramped: the structure takes each window's load as
+  /// the end value of a ramp from the last one's (Newmark), else holds it over the window (modal).
   double staggered_contact_growth(double mass_ratio, double damping_ratio, double contact_time, double time_step,
-                                  unsigned int steps_per_exchange);
+                                  unsigned int steps_per_exchange, bool load_ramped);
 
   /// Assesses @p structure (its time step set, at rest, unloaded: the loop's state before its
   /// first DEM step, which is put back after) against the ice of @p system meeting @p wall, the
