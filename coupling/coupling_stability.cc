@@ -1,6 +1,7 @@
 #include "coupling/coupling_stability.h"
 
 #include "dem/input_error.h"
+#include "dem/material.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -250,9 +251,8 @@ namespace floe::coupling
                  "modulus, Structure/top mass)";
     else
       {
-        const double step = time_step;
-        const auto   steps = [&](const double seconds) {
-          return static_cast<unsigned int>(std::min<double>(max_steps_tried, seconds / step));
+        const auto steps = [&](const double seconds) {
+          return static_cast<unsigned int>(std::min<double>(max_steps_tried, seconds / time_step));
         };
         unsigned int most = std::min(longest_window_steps, steps(max_window_per_contact * contact_time));
         if (highest_frequency > 0.0)
@@ -277,8 +277,7 @@ namespace floe::coupling
     s.window        = structure.time_step();
     s.time_step     = system.time_step();
     s.contact_time  = system.time_step_limits().contact;
-    const double log_e = std::log(wall.interaction().restitution);
-    s.damping_ratio = std::abs(log_e) / std::sqrt(log_e * log_e + M_PI * M_PI);
+    s.damping_ratio = std::abs(dem::restitution_damping_beta(wall.interaction().restitution));
     if (structure.mode() == structure::StructureMode::modal)
       {
         const std::vector<double> f = structure.natural_frequencies(); // the kept modes first
