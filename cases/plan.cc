@@ -93,7 +93,7 @@ namespace floe::cases
                       p.modal_damping_ratios.empty() ? "Rayleigh's, a M + b K" : "Structure/modal damping ratios");
           for (const double zeta : s->damping_ratios())
             std::printf(" %.3g", zeta);
-          std::printf("\n%s", simulation.loop->stability().describe(simulation.loop->steps_per_exchange()).c_str());
+          std::printf("\n%s", simulation.loop->describe().c_str());
         }
       std::printf("\n");
     }

@@ -21,14 +21,17 @@ namespace floe::cases
     std::optional<dem::Inflow>              inflow;
     std::optional<dem::DriftRamp>           ramp;
 
-    /// The ramp's speeds for the step, one step of the loop, then the inflow's feed.
+    /// One step of the loop, whose DEM step is the ramp's speeds for the step, the DEM's step,
+    /// then the inflow's feed.
     void step()
     {
-      if (ramp)
-        ramp->drive(*system);
-      loop->step();
-      if (inflow)
-        inflow->feed(*system);
+      loop->step([this] {
+        if (ramp)
+          ramp->drive(*system);
+        system->step();
+        if (inflow)
+          inflow->feed(*system);
+      });
     }
 
     /// The wall that stands for the structure.

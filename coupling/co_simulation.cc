@@ -3,12 +3,44 @@
 #include <deal.II/base/timer.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace floe::coupling
 {
   using dealii::TimerOutput;
+
+  namespace
+  {
+    /// The surface's motion as the implicit exchange's unknown: every vertex's displacement [m],
+    /// then its velocity times the @p window [m], so that both weigh alike in the residual.
+    Eigen::VectorXd
+    pack(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity, const double window)
+    {
+      const std::size_t n = displacement.size();
+      Eigen::VectorXd   motion(6 * n);
+      for (std::size_t v = 0; v < n; ++v)
+        {
+          motion.segment<3>(3 * v)       = displacement[v];
+          motion.segment<3>(3 * (n + v)) = window * velocity[v];
+        }
+      return motion;
+    }
+
+    void
+    unpack(const Eigen::VectorXd &motion, const double window, std::vector<dem::Vec3> &displacement,
+           std::vector<dem::Vec3> &velocity)
+    {
+      const std::size_t n = motion.size() / 6;
+      displacement.resize(n), velocity.resize(n);
+      for (std::size_t v = 0; v < n; ++v)
+        {
+          displacement[v] = motion.segment<3>(3 * v);
+          velocity[v]     = motion.segment<3>(3 * (n + v)) / window;
+        }
+    }
+  } // namespace
 
   CoSimulation::CoSimulation(dem::System &system, const std::size_t wall_index, structure::Structure *structure,
                              const CouplingParameters &parameters, dealii::TimerOutput &timer)
@@ -17,6 +49,7 @@ namespace floe::coupling
     , structure_(structure && structure->mode() != structure::StructureMode::rigid ? structure : nullptr)
     , parameters_(parameters)
     , timer_(timer)
+    , relaxation_(parameters.implicit_initial_relaxation)
   {
     parameters_.check();
     if (structure && wall().vertices().size() != structure->surface_vertices().size())
@@ -27,12 +60,17 @@ namespace floe::coupling
       return;
     structure_->set_time_step(parameters_.steps_per_exchange * system.time_step());
     stability_ = assess_coupling_stability(system, wall(), *structure_);
-    if (parameters_.refuse_beyond_stability_bound)
+    if (parameters_.refuse_beyond_stability_bound && !implicit())
       stability_.check(parameters_.steps_per_exchange);
     map_.emplace(wall().vertices());
     structure_->surface_motion(displacement_, velocity_);
-    map_->begin_window(displacement_, velocity_);
-    advance_structure(map_->window_mean_load(1)); // the first window's motion, under no load yet
+    if (implicit())
+      map_->begin_window_at(displacement_, velocity_);
+    else
+      {
+        map_->begin_window(displacement_, velocity_);
+        advance_structure(map_->window_mean_load(1)); // the first window's motion, under no load yet
+      }
   }
 
   const dem::TriangleMeshWall &
@@ -50,40 +88,46 @@ namespace floe::coupling
   void
   CoSimulation::step()
   {
-    if (structure_)
-      step_flexible();
-    else
-      {
-        TimerOutput::Scope scope(timer_, "dem");
-        system_.step();
-      }
+    step([this] { system_.step(); });
   }
 
-  // One DEM step with the surface at the window's interpolated motion; the vertex loads go to
-  // the window's sum and the DEM side of the energy account; at the window's end the structure
-  // advances under their mean.
   void
-  CoSimulation::step_flexible()
+  CoSimulation::step(const DemStep &dem_step)
   {
-    const unsigned int n = parameters_.steps_per_exchange;
+    if (!structure_)
+      {
+        TimerOutput::Scope scope(timer_, "dem");
+        dem_step();
+        return;
+      }
+    if (implicit() && step_in_window_ == 0)
+      iterate_window(dem_step);
+    step_in_window(dem_step);
+    if (++step_in_window_ < parameters_.steps_per_exchange)
+      return;
+    step_in_window_ = 0;
+    if (implicit())
+      end_implicit_window();
+    else
+      advance_structure(map_->window_mean_load(parameters_.steps_per_exchange));
+  }
+
+  void
+  CoSimulation::step_in_window(const DemStep &dem_step)
+  {
     {
       TimerOutput::Scope scope(timer_, "mapping");
-      map_->motion_at(static_cast<double>(step_in_window_ + 1) / n, positions_, velocities_);
+      map_->motion_at(static_cast<double>(step_in_window_ + 1) / parameters_.steps_per_exchange, positions_,
+                      velocities_);
       mutable_wall().set_vertex_motion(positions_, velocities_);
     }
     {
       TimerOutput::Scope scope(timer_, "dem");
-      system_.step();
+      dem_step();
     }
-    {
-      TimerOutput::Scope scope(timer_, "mapping");
-      map_->add_loads(wall().vertex_loads());
-      account_.add_step(wall().vertex_loads(), velocities_, system_.time_step());
-    }
-    if (++step_in_window_ < n)
-      return;
-    step_in_window_ = 0;
-    advance_structure(map_->window_mean_load(n));
+    TimerOutput::Scope scope(timer_, "mapping");
+    map_->add_loads(wall().vertex_loads());
+    account_.add_step(wall().vertex_loads(), velocities_, system_.time_step());
   }
 
   void
@@ -99,8 +143,123 @@ namespace floe::coupling
       structure_->surface_motion(displacement_, velocity_);
       map_->begin_window(displacement_, velocity_);
     }
+    check_stability();
+  }
+
+  void
+  CoSimulation::check_stability()
+  {
     if (++n_exchanges_ % std::max(1u, stability_check_steps / parameters_.steps_per_exchange) == 0)
       account_.check(*structure_, displacement_, velocity_, system_.time(), parameters_.steps_per_exchange);
+  }
+
+  Eigen::VectorXd
+  CoSimulation::answer_to(const std::vector<dem::Vec3> &load, const std::vector<double> &start)
+  {
+    {
+      TimerOutput::Scope scope(timer_, "structure");
+      structure_->advance(load);
+    }
+    TimerOutput::Scope scope(timer_, "mapping");
+    structure_->surface_motion(displacement_, velocity_);
+    structure_->restore(start);
+    return pack(displacement_, velocity_, structure_->time_step());
+  }
+
+  // The fixed point of one window: the guess x~ of the surface's motion at the window's end the
+  // DEM runs against, and the structure's answer x under the window's mean load. The first guess
+  // is the explicit exchange's (the structure under the last window's load); the residual is
+  // judged against the surface's motion over the window (x less its start). A window not
+  // converged in the iterations allowed takes the guess with the smallest residual.
+  void
+  CoSimulation::iterate_window(const DemStep &dem_step)
+  {
+    const unsigned int        n     = parameters_.steps_per_exchange;
+    const std::vector<double> start = structure_->state();
+    const InterfaceAccount    account_at_start = account_;
+    {
+      TimerOutput::Scope scope(timer_, "mapping");
+      window_start_.str(std::string());
+      window_start_.clear();
+      system_.save_state(window_start_);
+    }
+    const double          window   = structure_->time_step();
+    const Eigen::VectorXd at_start = pack(map_->start_displacement(), map_->start_velocity(), window);
+    Eigen::VectorXd guess = answer_to(map_->last_mean_load(), start), best = guess;
+    double          best_residual = HUGE_VAL;
+    relaxation_.begin_window();
+    unsigned int iteration = 0;
+    while (true)
+      {
+        unpack(guess, window, displacement_, velocity_);
+        map_->set_window_end(displacement_, velocity_);
+        for (step_in_window_ = 0; step_in_window_ < n; ++step_in_window_)
+          step_in_window(dem_step);
+        step_in_window_ = 0;
+        const Eigen::VectorXd answer = answer_to(map_->window_mean_load(n), start);
+        {
+          TimerOutput::Scope scope(timer_, "mapping");
+          window_start_.seekg(0);
+          system_.load_state(window_start_);
+          account_ = account_at_start;
+        }
+        ++iteration;
+        if (!answer.allFinite())
+          throw dem::InstabilityError("the implicit exchange diverged at t = " + std::to_string(system_.time()) +
+                                      " s: the structure's motion is not finite after " + std::to_string(iteration) +
+                                      " iterations of the window; lower 'Coupling/implicit initial relaxation' (now " +
+                                      std::to_string(parameters_.implicit_initial_relaxation) +
+                                      ") or 'Coupling/steps per exchange' (now " + std::to_string(n) + ")");
+        const double motion   = (answer - at_start).norm();
+        const double residual = (answer - guess).norm() / std::max(motion, 1e-12 * answer.norm() + 1e-300);
+        if (residual < best_residual)
+          best_residual = residual, best = guess;
+        if (residual <= parameters_.implicit_tolerance || iteration >= parameters_.implicit_max_iterations)
+          break;
+        guess = relaxation_.next_input(guess, answer);
+      }
+    unpack(best, window, displacement_, velocity_);
+    map_->set_window_end(displacement_, velocity_);
+    ++iterations_.windows;
+    iterations_.iterations += iteration;
+    iterations_.most_in_a_window = std::max(iterations_.most_in_a_window, iteration);
+    iterations_.largest_residual = std::max(iterations_.largest_residual, best_residual);
+    if (best_residual > parameters_.implicit_tolerance)
+      ++iterations_.not_converged;
+  }
+
+  void
+  CoSimulation::end_implicit_window()
+  {
+    const std::vector<dem::Vec3> &load = map_->window_mean_load(parameters_.steps_per_exchange);
+    {
+      TimerOutput::Scope scope(timer_, "structure");
+      structure_->advance(load);
+    }
+    account_.end_window(*structure_);
+    {
+      TimerOutput::Scope scope(timer_, "mapping");
+      structure_->surface_motion(displacement_, velocity_);
+      map_->begin_window_at(displacement_, velocity_);
+    }
+    check_stability();
+  }
+
+  std::string
+  CoSimulation::describe() const
+  {
+    const std::string bound = stability_.describe(parameters_.steps_per_exchange);
+    if (!implicit())
+      return bound;
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "coupling: implicit exchange every %u DEM steps, each window repeated until the surface's motion "
+                  "at its end agrees with the structure's answer within %.3g of its motion over the window (at most "
+                  "%u iterations; Aitken's relaxation from %.3g); the explicit exchange's bound, which it does not "
+                  "need: ",
+                  parameters_.steps_per_exchange, parameters_.implicit_tolerance, parameters_.implicit_max_iterations,
+                  parameters_.implicit_initial_relaxation);
+    return line + bound.substr(bound.find(':') + 2);
   }
 
   void
@@ -112,6 +271,7 @@ namespace floe::coupling
       if (!structure_)
         return;
       archive.same(static_cast<int>(structure_->mode()), "the structure's mode (0 rigid, 1 elastic, 2 modal)");
+      archive.same(static_cast<int>(parameters_.exchange), "the exchange (0 explicit, 1 implicit)");
       archive(step_in_window_);
       archive(n_exchanges_);
       map_->archive_state(archive);
@@ -120,6 +280,10 @@ namespace floe::coupling
       archive(structure_state);
       if (archive.reading())
         structure_->restore(structure_state);
+      if (!implicit())
+        return;
+      archive(iterations_);
+      relaxation_.archive_state(archive);
     });
   }
 

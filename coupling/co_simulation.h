@@ -6,13 +6,25 @@
 // the window. Serial staggering: at the end of a window the structure advances one window ahead
 // under the window's mean load (SurfaceMap, conservative), and during the next window the DEM
 // sees the surface at the linear interpolation of the structure's motion between the window's
-// ends (SurfaceMap, consistent). The interface's energy is accounted on both sides
-// (InterfaceAccount), which about every 256 DEM steps also checks that the run is stable.
+// ends (SurfaceMap, consistent). That is the explicit exchange, within the stability bound it is
+// assessed against (coupling_stability.h). The implicit exchange (preCICE's implicit coupling)
+// starts each window with the structure at the window's start: it saves the DEM's state, runs
+// the window against a guess of the surface's motion at its end (first the explicit exchange's),
+// advances the structure under the window's mean load, and repeats the window from the saved
+// state with a relaxed guess (AitkenRelaxation) until the structure's answer agrees with the
+// guess; the DEM then runs the window a last time, step by step as the run's monitors see it,
+// against the guess that converged, and the structure advances under its load. Each window costs
+// two DEM passes or more (the iterations, then that last one). The interface's energy is
+// accounted on both sides (InterfaceAccount), which about every 256 DEM steps also checks that
+// the run is stable.
 // A rigid structure (or an STL surface, which has none) makes the loop the DEM alone: the mesh
 // moves with its own prescribed velocity and nothing calls the structure.
 //
 // Call order: construct after dem::System::initialize() (the DEM's time step is then fixed), then
-// step() for each DEM step; archive_state() with each checkpoint.
+// step() for each DEM step; archive_state() with each checkpoint. What a scene does around each
+// DEM step (its drift ramp and inflow) goes in step()'s DemStep, so that an implicit window
+// repeats it too: everything that evolves in it must be in the DEM system's state.
+#include "coupling/aitken_relaxation.h"
 #include "coupling/coupling_parameters.h"
 #include "coupling/coupling_stability.h"
 #include "coupling/interface_energy.h"
@@ -22,7 +34,9 @@
 #include "structure/structure_model.h"
 
 #include <cstddef>
+#include <functional>
 #include <optional>
+#include <sstream>
 #include <vector>
 
 namespace dealii
@@ -32,6 +46,16 @@ namespace dealii
 
 namespace floe::coupling
 {
+  /// The implicit exchange's iterations so far.
+  struct ImplicitIterations
+  {
+    unsigned long windows          = 0;   ///< windows iterated
+    unsigned long iterations       = 0;   ///< DEM passes over them before each window's last
+    unsigned long not_converged    = 0;   ///< windows taken at the iteration limit
+    unsigned int  most_in_a_window = 0;   ///< iterations
+    double        largest_residual = 0.0; ///< of the windows taken, relative to their motion [-]
+  };
+
   class CoSimulation
   {
   public:
@@ -45,7 +69,13 @@ namespace floe::coupling
     CoSimulation(dem::System &system, std::size_t wall_index, structure::Structure *structure,
                  const CouplingParameters &parameters, dealii::TimerOutput &timer);
 
-    /// One DEM step, and a structural step where a window ends.
+    /// One DEM step of the scene: what it does around dem::System::step().
+    using DemStep = std::function<void()>;
+
+    /// One DEM step, @p dem_step, and a structural step where a window ends; an implicit
+    /// window's first step runs its iterations first.
+    void step(const DemStep &dem_step);
+    /// The same with dem::System::step() as the DEM step.
     void step();
 
     /// Writes or reads (a restart) the loop's state and the structure's: the DEM system's own
@@ -58,6 +88,11 @@ namespace floe::coupling
     /// The explicit exchange's stability, assessed at construction (a flexible structure only;
     /// beyond the bound the constructor threw dem::InputError unless the parameters allow it).
     const CouplingStability &stability() const { return stability_; }
+    /// One line for the plan: the exchange, and the explicit exchange's bound.
+    std::string describe() const;
+    Exchange exchange() const { return parameters_.exchange; }
+    bool     implicit() const { return parameters_.exchange == Exchange::implicit; }
+    const ImplicitIterations &iterations() const { return iterations_; }
     /// The interface's energy account; zero when not flexible().
     InterfaceEnergy              energy() const;
     const dem::TriangleMeshWall &wall() const;
@@ -66,8 +101,22 @@ namespace floe::coupling
     static constexpr unsigned int stability_check_steps = 256; ///< DEM steps between checks
 
     dem::TriangleMeshWall &mutable_wall();
-    void                   step_flexible();
-    void                   advance_structure(const std::vector<dem::Vec3> &load);
+    /// One DEM step with the surface at the window's interpolated motion; its vertex loads go to
+    /// the window's sum and the DEM side of the energy account.
+    void step_in_window(const DemStep &dem_step);
+    /// Explicit: the structure a window ahead under @p load, the window after next begun.
+    void advance_structure(const std::vector<dem::Vec3> &load);
+    /// Implicit: the window's iterations from its start; returns with the DEM and the structure
+    /// back at the start and the map's end at the guess that converged.
+    void iterate_window(const DemStep &dem_step);
+    /// Implicit: the structure advanced under the window's load, the next window begun at its motion.
+    void end_implicit_window();
+    /// Implicit: the structure's answer to the window's mean @p load from its state @p start,
+    /// which it is put back to, as the surface's motion packed [m; m/s x window].
+    Eigen::VectorXd answer_to(const std::vector<dem::Vec3> &load, const std::vector<double> &start);
+    /// Stops the run (dem::InstabilityError) where the structure's motion is not finite, or the
+    /// interface's energy account is out of its bounds.
+    void            check_stability();
 
     dem::System               &system_;
     std::size_t                wall_index_;
@@ -80,5 +129,8 @@ namespace floe::coupling
     unsigned int               step_in_window_ = 0;
     unsigned long              n_exchanges_    = 0;
     std::vector<dem::Vec3>     positions_, velocities_, displacement_, velocity_;
+    AitkenRelaxation           relaxation_;
+    ImplicitIterations         iterations_;
+    std::stringstream          window_start_; ///< implicit: the DEM's state at the window's start
   };
 } // namespace floe::coupling

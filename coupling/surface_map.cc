@@ -18,6 +18,20 @@ namespace floe::coupling
   }
 
   void
+  SurfaceMap::begin_window_at(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity)
+  {
+    displacement_0_ = displacement_1_ = displacement;
+    velocity_0_ = velocity_1_ = velocity;
+  }
+
+  void
+  SurfaceMap::set_window_end(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity)
+  {
+    displacement_1_ = displacement;
+    velocity_1_     = velocity;
+  }
+
+  void
   SurfaceMap::motion_at(const double w, std::vector<dem::Vec3> &positions, std::vector<dem::Vec3> &velocities) const
   {
     positions.resize(rest_.size());

@@ -11,7 +11,9 @@
 // The FE side of the map (vertex loads to nodal loads and nodal motion to vertices, P^T and P) is
 // the structure's own; the barycentric split of a contact onto its triangle's vertices is the
 // DEM wall's. Call order per window: begin_window() with the structure's motion at the window's
-// end, then per DEM step motion_at() and add_loads(), then window_mean_load().
+// end, then per DEM step motion_at() and add_loads(), then window_mean_load(). The implicit
+// exchange begins a window at the structure's motion at its start (begin_window_at()) and gives
+// each iteration's guess of its end (set_window_end()).
 #include "dem/checkpoint.h"
 #include "dem/vector.h"
 
@@ -29,6 +31,15 @@ namespace floe::coupling
     /// are the structure's surface motion at its end.
     void begin_window(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity);
 
+    /// A new window starting at the surface's motion @p displacement [m], @p velocity [m/s]; its
+    /// end is guessed the same until set_window_end().
+    void begin_window_at(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity);
+    /// The window's end moved to @p displacement [m], @p velocity [m/s].
+    void set_window_end(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity);
+    /// The surface's motion at the window's start.
+    const std::vector<dem::Vec3> &start_displacement() const { return displacement_0_; }
+    const std::vector<dem::Vec3> &start_velocity() const { return velocity_0_; }
+
     /// Consistent motion: the vertices' positions [m] and velocities [m/s] at the fraction
     /// @p w in [0, 1] of the window.
     void motion_at(double w, std::vector<dem::Vec3> &positions, std::vector<dem::Vec3> &velocities) const;
@@ -38,6 +49,8 @@ namespace floe::coupling
 
     /// The mean vertex load over the @p n_steps DEM steps of the window [N]; the sum starts again.
     const std::vector<dem::Vec3> &window_mean_load(unsigned int n_steps);
+    /// The last window's mean vertex load [N] (zero before the first).
+    const std::vector<dem::Vec3> &last_mean_load() const { return mean_load_; }
 
     /// Writes or reads the window's state: the load sum and the motion at both ends.
     void archive_state(dem::StateArchive &archive);

@@ -71,10 +71,11 @@ namespace floe::dem
   void
   DriftRamp::drive(System &system)
   {
-    if (finished_)
-      return;
     const double t = system.time(), dt = system.time_step();
-    finished_      = t >= schedule_.ramp_time;
+    if (t > full_speed_set_at_)
+      return;
+    if (t >= schedule_.ramp_time)
+      full_speed_set_at_ = t;
     // The step's mean speed, so that driven positions advance by the schedule's drift; after
     // the ramp the drift speed itself.
     const double speed =

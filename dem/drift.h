@@ -8,6 +8,7 @@
 // running system: the driven particles' drift and a current that follows the ice.
 #include "dem/water/water.h"
 
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -36,7 +37,8 @@ namespace floe::dem
   /// and, where the current follows the ice, sets the water's current to it. Once a step starts
   /// after the ramp it sets the full speed a last time (the first step of a run restarted after
   /// the ramp: the system was built with the current at rest) and then does nothing: the driven
-  /// particles keep their speed on their own.
+  /// particles keep their speed on their own. A system taken back to a time before that step (an
+  /// implicit exchange repeating its window) is driven again from there.
   class DriftRamp
   {
   public:
@@ -50,7 +52,7 @@ namespace floe::dem
   private:
     DriftSchedule                   schedule_;
     std::optional<WaterParameters>  water_following_;
-    bool                            finished_ = false; ///< the full speed is set
+    double                          full_speed_set_at_ = HUGE_VAL; ///< the step's time [s]
 
   };
 } // namespace floe::dem

@@ -9,8 +9,9 @@ namespace floe::cases
   namespace
   {
     /// Bumped whenever what the run section holds changes (1: the monitors' states, floe 0.3;
-    /// 2: the load analysis's; 3: the crack series; 4: the response analysis).
-    constexpr std::uint32_t run_section_layout = 4;
+    /// 2: the load analysis's; 3: the crack series; 4: the response analysis; 5: the coupling's
+    /// exchange and implicit iterations, in the coupling section that follows).
+    constexpr std::uint32_t run_section_layout = 5;
   } // namespace
 
   Checkpoints::Checkpoints(Simulation &simulation, const std::filesystem::path &folder, const double interval,

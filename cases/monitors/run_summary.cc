@@ -80,12 +80,27 @@ namespace floe::cases
     if (!s)
       return {{"mode", "rigid"}, {"surface", "stl"}};
     const structure::StructureCost cost = s->cost();
+    ordered_json exchange{{"kind", coupling::to_string(simulation_.loop->exchange())},
+                          {"steps_per_exchange", simulation_.loop->steps_per_exchange()}};
+    if (simulation_.loop->implicit())
+      {
+        const coupling::ImplicitIterations &i = simulation_.loop->iterations();
+        exchange["windows"]                   = i.windows;
+        exchange["iterations"]                = i.iterations;
+        exchange["iterations_per_window"]     = i.windows ? static_cast<double>(i.iterations) / i.windows : 0.0;
+        exchange["most_iterations_in_a_window"] = i.most_in_a_window;
+        exchange["windows_not_converged"]     = i.not_converged;
+        exchange["largest_residual"]          = i.largest_residual;
+        exchange["meaning"] = "each window's DEM passes before its last (the run's particle-steps count the last "
+                              "only); the residual is the surface's motion at the window's end, the structure's "
+                              "answer less the DEM's guess, relative to its motion over the window";
+      }
     return {{"mode", structure::to_string(s->mode())},
+            {"exchange", exchange},
             {"fe_cells", s->n_fe_cells()},
             {"dofs", cost.dofs},
             {"fe_dofs", cost.fe_dofs},
             {"damping_ratios", s->damping_ratios()},
-            {"steps_per_exchange", simulation_.loop->steps_per_exchange()},
             {"assembly_s", cost.assembly},
             {"factorization_s", cost.factorization},
             {"modes_s", cost.modes},
@@ -140,6 +155,13 @@ namespace floe::cases
     const ordered_json &e = summary.at("energy");
     if (!e.contains("structure_kinetic_J"))
       return;
+    const ordered_json &exchange = summary.at("structure").at("exchange");
+    if (exchange.contains("windows"))
+      std::printf("implicit exchange: %llu windows, %.3g iterations a window (at most %u), %llu not converged "
+                  "(largest residual %.3g)\n",
+                  exchange.at("windows").get<unsigned long long>(), number(exchange, "iterations_per_window"),
+                  exchange.at("most_iterations_in_a_window").get<unsigned>(),
+                  exchange.at("windows_not_converged").get<unsigned long long>(), number(exchange, "largest_residual"));
     std::printf("energy [J]: work by the ice on the structure %.4g (DEM side) / %.4g (structure side), structure "
                 "kinetic %.4g + strain %.4g, dissipated %.4g\n",
                 number(e, "work_by_ice_on_structure_dem_side_J"),

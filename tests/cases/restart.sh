@@ -4,7 +4,8 @@
 # analyses (statistics, spectra, breaking events, profiles, lock-in) and the same summary counts.
 # The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
 # 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
-# structure's state and the coupling window (MODE elastic); or on the rigid cone moving with a
+# structure's state and the coupling window (MODE elastic; MODE implicit iterates each window
+# of 5 steps, so that the checkpoint also comes in the middle of a window's last pass); or on the rigid cone moving with a
 # prescribed velocity, which the coupling leaves to the DEM, the sheet fed by the inflow
 # boundary (three rows) between the basin's side walls (MODE rigid).
 #   restart.sh FLOE SCENE MODE
@@ -19,8 +20,9 @@ settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "
           --set "Analysis/settling time=0.002" --set "Analysis/bin interval=0.0002"
           --set "Ice/drift ramp time=0.005")
 analysis=(spectrum.csv breaking_events.csv profile_depth.csv profile_polar.csv)
-if [ "$mode" == elastic ]; then
+if [ "$mode" == elastic ] || [ "$mode" == implicit ]; then
   settings+=(--set "Structure/mode=elastic" --set "Coupling/steps per exchange=3")
+  [ "$mode" == implicit ] && settings+=(--set "Coupling/exchange=implicit" --set "Coupling/steps per exchange=5")
   files=(forces.csv response.csv response_spectrum.csv cracks.csv "${analysis[@]}")
 else
   # The rigid run is fast: long enough that the kill after its first checkpoint comes mid-run.

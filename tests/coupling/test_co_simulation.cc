@@ -69,17 +69,18 @@ namespace
     return system;
   }
 
-  /// The sphere thrown at @p speed [m/s] against the cone of @p p, exchanging every
-  /// @p steps_per_exchange steps; @p refuse: whether a window beyond the stability bound is refused.
+  /// The sphere thrown at @p speed [m/s] against the cone of @p p, coupled by @p coupling, for
+  /// @p time [s] at 1 m/s (longer when slower).
   Impact
-  throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange,
-               const double speed = sphere_speed, const bool refuse = true)
+  throw_sphere(const structure::StructureParameters &p, const coupling::CouplingParameters &coupling,
+               const double speed = sphere_speed, coupling::ImplicitIterations *iterations = nullptr,
+               const double time = duration)
   {
     const auto             cone   = structure::Structure::make(p);
     dem::System            system = sphere_scene(*cone, p, speed);
-    const double           end    = duration * std::pow(sphere_speed / speed, 0.2);
+    const double           end    = time * std::pow(sphere_speed / speed, 0.2);
     dealii::TimerOutput    timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
-    coupling::CoSimulation loop(system, 0, cone.get(), {steps_per_exchange, refuse}, timer);
+    coupling::CoSimulation loop(system, 0, cone.get(), coupling, timer);
 
     const double mass = system.particles().mass[0];
     Vec3 impulse = Vec3::Zero();
@@ -90,8 +91,22 @@ namespace
       }
     const Vec3 v = system.particles().velocity[0];
     EXPECT_EQ(loop.wall().n_contacts(), 0u) << "the sphere must have left the cone";
+    if (iterations)
+      *iterations = loop.iterations();
     return {v, 0.5 * mass * (speed * speed - v.squaredNorm()), mass * (Vec3(speed, 0, 0) - v), impulse,
             loop.energy()};
+  }
+
+  /// The same, exchanging explicitly every @p steps_per_exchange steps; @p refuse: whether a
+  /// window beyond the stability bound is refused.
+  Impact
+  throw_sphere(const structure::StructureParameters &p, const unsigned int steps_per_exchange,
+               const double speed = sphere_speed, const bool refuse = true)
+  {
+    coupling::CouplingParameters coupling;
+    coupling.steps_per_exchange            = steps_per_exchange;
+    coupling.refuse_beyond_stability_bound = refuse;
+    return throw_sphere(p, coupling, speed);
   }
 } // namespace
 
@@ -304,4 +319,73 @@ TEST(CouplingStability, LightConeIsRefusedAtAnyWindowALateOrASlowOnePastItsBound
   std::printf("%s\n", slow.c_str());
   EXPECT_NE(slow.find("at most 22 steps per exchange"), std::string::npos);
   EXPECT_NE(slow.find("Structure/modes"), std::string::npos);
+}
+
+TEST(AitkenRelaxation, ConvergesWherePlainSubstitutionDiverges)
+{
+  // x = A x~ + b with one direction amplified threefold and flipped (the added-mass effect: the
+  // structure's answer overshoots the guess) and one damped: substitution diverges, Aitken's
+  // relaxation finds the fixed point.
+  Eigen::MatrixXd A(2, 2);
+  A << -3.0, 0.4, 0.1, 0.5;
+  const Eigen::VectorXd b = Eigen::VectorXd::Constant(2, 1.0);
+  const Eigen::VectorXd fixed_point = (Eigen::MatrixXd::Identity(2, 2) - A).inverse() * b;
+  Eigen::VectorXd substituted = Eigen::VectorXd::Zero(2), relaxed = substituted;
+  coupling::AitkenRelaxation aitken(0.5);
+  aitken.begin_window();
+  for (int i = 0; i < 30; ++i)
+    {
+      substituted = A * substituted + b;
+      relaxed     = aitken.next_input(relaxed, A * relaxed + b);
+    }
+  EXPECT_GT((substituted - fixed_point).norm(), 1e6);
+  EXPECT_LT((relaxed - fixed_point).norm(), 1e-10 * fixed_point.norm());
+}
+
+TEST(ImplicitExchange, LightConeBeyondTheExplicitBoundKeepsItsEnergyAndConvergesWithTheWindow)
+{
+  // The cone of density 300, whose apparent mass at the contact is a twentieth of the sphere's,
+  // is refused at every explicit window (the added-mass instability).
+  // Iterated, every window converges in a few iterations; the sphere's losses are the
+  // structure's gains, seen from both sides; the undamped structure keeps them; and the rebound
+  // converges to the every-step one as the window shortens.
+  structure::StructureParameters p = soft_cone(structure::StructureMode::elastic, 1.0e9);
+  p.material.density = 300.0;
+  EXPECT_NE(refusal(p, 1).find("added-mass"), std::string::npos);
+  for (const unsigned int n : {2u, 4u, 8u})
+    EXPECT_NE(refusal(p, n).find("beyond the explicit exchange's stability bound"), std::string::npos) << n;
+  coupling::CouplingParameters coupling;
+  coupling.exchange = coupling::Exchange::implicit;
+  Vec3   every_step = Vec3::Zero();
+  double previous   = HUGE_VAL;
+  for (const unsigned int n : {1u, 8u, 4u, 2u})
+    {
+      coupling.steps_per_exchange = n;
+      coupling::ImplicitIterations iterations;
+      const Impact impact = throw_sphere(p, coupling, sphere_speed, &iterations, 2.0 * duration);
+      const coupling::InterfaceEnergy &e = impact.energy;
+      const double difference = (impact.velocity_after - every_step).norm() / sphere_speed;
+      std::printf("every %u steps: sphere lost %.5g J; work DEM side %.5g J, structure side %.5g J, held %.5g J; "
+                  "%lu windows, %.3g iterations each, at most %u; rebound differs by %.3f %%\n",
+                  n, impact.kinetic_loss, e.work_by_ice_dem_side, e.work_by_ice_structure_side,
+                  e.structure_kinetic + e.structure_strain, iterations.windows,
+                  static_cast<double>(iterations.iterations) / iterations.windows, iterations.most_in_a_window,
+                  n == 1 ? 0.0 : 100.0 * difference);
+      EXPECT_EQ(iterations.not_converged, 0u) << n;
+      EXPECT_LE(iterations.most_in_a_window, 6u) << n;
+      EXPECT_LT((impact.momentum_loss - impact.impulse_on_wall).norm(), 1e-9 * impact.momentum_loss.norm()) << n;
+      EXPECT_GT(e.work_by_ice_dem_side, 0.1 * impact.kinetic_loss) << n;
+      EXPECT_NEAR(e.work_by_ice_dem_side, impact.kinetic_loss, 0.03 * impact.kinetic_loss) << n;
+      EXPECT_NEAR(e.work_by_ice_structure_side, e.work_by_ice_dem_side, 0.03 * e.work_by_ice_dem_side) << n;
+      EXPECT_NEAR(e.structure_kinetic + e.structure_strain, e.work_by_ice_structure_side,
+                  1e-6 * e.work_by_ice_structure_side) << n;
+      if (n == 1)
+        {
+          every_step = impact.velocity_after;
+          continue;
+        }
+      EXPECT_LT(difference, previous) << n;
+      EXPECT_LT(difference, 0.02) << n;
+      previous = difference;
+    }
 }
