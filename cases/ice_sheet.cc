@@ -241,6 +241,8 @@ namespace floe::cases
     dem::SystemParameters parameters;
     parameters.time_step          = run.time_step;
     parameters.time_step_fraction = run.time_step_fraction;
+    parameters.time_step_name     = "Run/time step";
+    parameters.time_step_fraction_name = "Run/time step fraction";
     parameters.max_impact_speed = std::max(min_impact_speed, impact_speed_per_drift_speed * ice.drift_speed);
     const double back = nominal_back(ice, cone);
     const double downstream = ice.window_length > 0.0 ? ice.rubble_clearance : ice.length + domain_margin;

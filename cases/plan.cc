@@ -246,6 +246,12 @@ namespace floe::cases
         std::printf("and about %.0f s for the structure: %.0f steps of %.3g ms measured here (the mapping of loads "
                     "and motion not counted); about %.0f s in all\n",
                     structure_steps * step, structure_steps, 1e3 * step, work.total / speed + structure_steps * step);
+        if (simulation.loop->implicit())
+          std::printf("the implicit exchange runs each window twice or more (its iterations, then the last pass) "
+                      "and the structure as often (the first guess, then each iteration): at least %.0f s in all, "
+                      "about %.0f s at two iterations a window\n",
+                      2.0 * (work.total / speed + structure_steps * step),
+                      3.0 * (work.total / speed + structure_steps * step));
       }
   }
 } // namespace floe::cases

@@ -60,8 +60,8 @@ namespace floe::coupling
       return;
     structure_->set_time_step(parameters_.steps_per_exchange * system.time_step());
     stability_ = assess_coupling_stability(system, wall(), *structure_);
-    if (parameters_.refuse_beyond_stability_bound && !implicit())
-      stability_.check(parameters_.steps_per_exchange);
+    if (parameters_.refuse_beyond_stability_bound)
+      stability_.check(parameters_.steps_per_exchange, implicit());
     map_.emplace(wall().vertices());
     structure_->surface_motion(displacement_, velocity_);
     if (implicit())
@@ -162,6 +162,7 @@ namespace floe::coupling
     }
     TimerOutput::Scope scope(timer_, "mapping");
     structure_->surface_motion(displacement_, velocity_);
+    answered_state_ = structure_->state();
     structure_->restore(start);
     return pack(displacement_, velocity_, structure_->time_step());
   }
@@ -170,7 +171,8 @@ namespace floe::coupling
   // DEM runs against, and the structure's answer x under the window's mean load. The first guess
   // is the explicit exchange's (the structure under the last window's load); the residual is
   // judged against the surface's motion over the window (x less its start). A window not
-  // converged in the iterations allowed takes the guess with the smallest residual.
+  // converged in the iterations allowed takes the guess with the smallest residual; the
+  // structure's answer to it is kept for the window's end.
   void
   CoSimulation::iterate_window(const DemStep &dem_step)
   {
@@ -213,7 +215,7 @@ namespace floe::coupling
         const double motion   = (answer - at_start).norm();
         const double residual = (answer - guess).norm() / std::max(motion, 1e-12 * answer.norm() + 1e-300);
         if (residual < best_residual)
-          best_residual = residual, best = guess;
+          best_residual = residual, best = guess, window_end_state_ = answered_state_;
         if (residual <= parameters_.implicit_tolerance || iteration >= parameters_.implicit_max_iterations)
           break;
         guess = relaxation_.next_input(guess, answer);
@@ -228,14 +230,13 @@ namespace floe::coupling
       ++iterations_.not_converged;
   }
 
+  // The last pass ran against the guess whose answer was kept: the same DEM steps, the same load,
+  // so the structure takes that answer's state instead of advancing again.
   void
   CoSimulation::end_implicit_window()
   {
-    const std::vector<dem::Vec3> &load = map_->window_mean_load(parameters_.steps_per_exchange);
-    {
-      TimerOutput::Scope scope(timer_, "structure");
-      structure_->advance(load);
-    }
+    map_->window_mean_load(parameters_.steps_per_exchange);
+    structure_->restore(window_end_state_);
     account_.end_window(*structure_);
     {
       TimerOutput::Scope scope(timer_, "mapping");
@@ -248,15 +249,15 @@ namespace floe::coupling
   std::string
   CoSimulation::describe() const
   {
-    const std::string bound = stability_.describe(parameters_.steps_per_exchange);
+    const std::string bound = stability_.describe(parameters_.steps_per_exchange, implicit());
     if (!implicit())
       return bound;
     char line[400];
     std::snprintf(line, sizeof line,
                   "coupling: implicit exchange every %u DEM steps, each window repeated until the surface's motion "
                   "at its end agrees with the structure's answer within %.3g of its motion over the window (at most "
-                  "%u iterations; Aitken's relaxation from %.3g); the explicit exchange's bound, which it does not "
-                  "need: ",
+                  "%u iterations; Aitken's relaxation from %.3g); of the explicit exchange's bound it keeps the "
+                  "window's and the mode's parts, not the added mass's: ",
                   parameters_.steps_per_exchange, parameters_.implicit_tolerance, parameters_.implicit_max_iterations,
                   parameters_.implicit_initial_relaxation);
     return line + bound.substr(bound.find(':') + 2);
@@ -284,6 +285,7 @@ namespace floe::coupling
         return;
       archive(iterations_);
       relaxation_.archive_state(archive);
+      archive(window_end_state_);
     });
   }
 

@@ -13,8 +13,9 @@
 // advances the structure under the window's mean load, and repeats the window from the saved
 // state with a relaxed guess (AitkenRelaxation) until the structure's answer agrees with the
 // guess; the DEM then runs the window a last time, step by step as the run's monitors see it,
-// against the guess that converged, and the structure advances under its load. Each window costs
-// two DEM passes or more (the iterations, then that last one). The interface's energy is
+// against the guess that converged, and the structure takes its answer to it. Each window costs
+// two DEM passes or more (the iterations, then that last one), and a structural step more than
+// its iterations (the first guess). The interface's energy is
 // accounted on both sides (InterfaceAccount), which about every 256 DEM steps also checks that
 // the run is stable.
 // A rigid structure (or an STL surface, which has none) makes the loop the DEM alone: the mesh
@@ -109,7 +110,7 @@ namespace floe::coupling
     /// Implicit: the window's iterations from its start; returns with the DEM and the structure
     /// back at the start and the map's end at the guess that converged.
     void iterate_window(const DemStep &dem_step);
-    /// Implicit: the structure advanced under the window's load, the next window begun at its motion.
+    /// Implicit: the structure at its answer to the window's load, the next window begun at its motion.
     void end_implicit_window();
     /// Implicit: the structure's answer to the window's mean @p load from its state @p start,
     /// which it is put back to, as the surface's motion packed [m; m/s x window].
@@ -132,5 +133,8 @@ namespace floe::coupling
     AitkenRelaxation           relaxation_;
     ImplicitIterations         iterations_;
     std::stringstream          window_start_; ///< implicit: the DEM's state at the window's start
+    /// implicit: the structure's state after the last answer, and after the answer to the guess
+    /// the window's last pass runs against (its state at the window's end)
+    std::vector<double>        answered_state_, window_end_state_;
   };
 } // namespace floe::coupling

@@ -185,14 +185,15 @@ namespace floe::coupling
   }
 
   bool
-  CouplingStability::within_bound() const
+  CouplingStability::within_bound(const bool implicit) const
   {
-    return growth_per_contact <= max_growth_per_contact && window <= max_window_per_contact * contact_time &&
+    return (implicit || growth_per_contact <= max_growth_per_contact) &&
+           window <= max_window_per_contact * contact_time &&
            2.0 * M_PI * highest_frequency * window <= max_mode_turn_per_window;
   }
 
   std::string
-  CouplingStability::describe(const unsigned int steps_per_exchange) const
+  CouplingStability::describe(const unsigned int steps_per_exchange, const bool implicit) const
   {
     std::string line;
     append(line,
@@ -233,18 +234,23 @@ namespace floe::coupling
                                   "which windows up to %u steps keep at this apparent mass)", longest_window_steps);
       }
     append(line, "%s",
-                  within_bound() ? "" : ": BEYOND the explicit exchange's stability bound");
+                  within_bound(implicit)     ? ""
+                  : implicit ? ": BEYOND the implicit exchange's bound (its window's or its mode's part)"
+                             : ": BEYOND the explicit exchange's stability bound");
     return line;
   }
 
   void
-  CouplingStability::check(const unsigned int steps_per_exchange) const
+  CouplingStability::check(const unsigned int steps_per_exchange, const bool implicit) const
   {
-    if (within_bound())
+    if (within_bound(implicit))
       return;
-    std::string message = "Coupling/steps per exchange = " + std::to_string(steps_per_exchange) +
-                          " is beyond the explicit exchange's stability bound: " + describe(steps_per_exchange) + ". ";
-    if (growth_per_contact > max_growth_per_contact && longest_window_steps == 0)
+    std::string message = "Coupling/steps per exchange = " + std::to_string(steps_per_exchange) + " is beyond the " +
+                          (implicit ? "implicit exchange's bound (the explicit one's without the added mass, which "
+                                      "the iterations cure): "
+                                    : "explicit exchange's stability bound: ") +
+                          describe(steps_per_exchange, implicit) + ". ";
+    if (!implicit && growth_per_contact > max_growth_per_contact && longest_window_steps == 0)
       message += "The ice in contact outweighs what the structure moves with over a window, at any window (the "
                  "added-mass instability of a partitioned scheme): no window cures it; make the structure "
                  "heavier or stiffer at the waterline (Structure/density, Structure/wall thickness, Structure/youngs "
@@ -254,14 +260,20 @@ namespace floe::coupling
         const auto steps = [&](const double seconds) {
           return static_cast<unsigned int>(std::min<double>(max_steps_tried, seconds / time_step));
         };
-        unsigned int most = std::min(longest_window_steps, steps(max_window_per_contact * contact_time));
+        unsigned int most = std::min(implicit ? max_steps_tried : longest_window_steps,
+                                     steps(max_window_per_contact * contact_time));
         if (highest_frequency > 0.0)
           most = std::min(most, steps(max_mode_turn_per_window / (2.0 * M_PI * highest_frequency)));
-        message += most > 0 ? "Exchange more often: at most " + std::to_string(most) +
-                                " steps per exchange (the structure's apparent mass is smaller over a shorter window, "
-                                "and is assessed again when the scene runs with it), or take a shorter DEM step "
-                                "(Run/time step)"
+        const std::string why = implicit ? " (the structure takes each window's mean load: over a longer window "
+                                           "the ice's contacts begin and end within it, and the answer is wrong however "
+                                           "well the window converges)"
+                                         : " (the structure's apparent mass is smaller over a shorter window, and is "
+                                           "assessed again when the scene runs with it)";
+        message += most > 0 ? "Exchange more often: at most " + std::to_string(most) + " steps per exchange" + why +
+                                ", or take a shorter DEM step (Run/time step)"
                             : std::string("No window is within the bound");
+        if (!implicit && growth_per_contact > max_growth_per_contact)
+          message += ", or exchange implicitly (Coupling/exchange = implicit)";
         if (modes_kept > 1)
           message += ", or keep fewer modes (Structure/modes)";
       }

@@ -36,6 +36,11 @@
 // fastest excited motion turns in a window (the highest mode kept; for the elastic model the
 // contacts' own frequency, 1 / (2 t_c)): the demo cone, steel and elastic, every step (0.065
 // rad) 1.2 %, every 12 steps (0.78 rad) 20 %. The line says so past 0.25 rad.
+// The implicit exchange (co_simulation.h) iterates each window until the structure's answer is the
+// DEM's guess, so no lag grows: its bound keeps the window's and the mode's parts (the structure
+// still takes each window's mean load and the DEM a straight path of the surface across it) and
+// drops the added mass's (the light demo cone every 50 steps, 1.04 t_c, converged in 2.8
+// iterations a window and its two sides' work came out 3.2 times apart).
 #include "dem/system.h"
 #include "structure/structure_model.h"
 
@@ -72,12 +77,14 @@ namespace floe::coupling
 
     /// [Hz]: the highest mode kept (modal), or the contacts' 1 / (2 t_c) (elastic)
     double fastest_frequency() const;
-    bool   within_bound() const;
+    /// @p implicit: the implicit exchange's bound, which leaves out the growth (the added mass).
+    bool   within_bound(bool implicit = false) const;
     /// One line for the plan: the window against the contact time and the highest mode, mu, the
     /// model's growth and the longest window within the bound.
-    std::string describe(unsigned int steps_per_exchange) const;
-    /// Throws dem::InputError naming Coupling/steps per exchange and the bound crossed.
-    void check(unsigned int steps_per_exchange) const;
+    std::string describe(unsigned int steps_per_exchange, bool implicit = false) const;
+    /// Throws dem::InputError naming Coupling/steps per exchange and the bound crossed; for the
+    /// @p implicit exchange the window's and the mode's parts only.
+    void check(unsigned int steps_per_exchange, bool implicit = false) const;
   };
 
   /// The linear model's growth of a sphere's contact motion per contact time [-] (0: decays or

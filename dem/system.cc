@@ -58,8 +58,8 @@ namespace floe::dem
   {
     if (!gravity.allFinite())
       throw InputError("parameter 'gravity' must be a finite vector [m/s^2]");
-    require_non_negative("time_step", time_step, "s");
-    require_in_range("time_step_fraction", time_step_fraction, "", 0.0, Bound::open, 1.0, Bound::closed);
+    require_non_negative(time_step_name, time_step, "s");
+    require_in_range(time_step_fraction_name, time_step_fraction, "", 0.0, Bound::open, 1.0, Bound::closed);
     require_non_negative("skin", skin, "m");
     require_positive("max_impact_speed", max_impact_speed, "m/s");
     require_in_range("local_damping", local_damping, "", 0.0, Bound::closed, 1.0, Bound::open);
@@ -148,7 +148,7 @@ namespace floe::dem
     limits_ = compute_time_step_limits(particles_, materials_, &bonds_, walls_,
                                        parameters_.max_impact_speed);
     dt_ = parameters_.time_step > 0.0 ? parameters_.time_step : parameters_.time_step_fraction * limits_.bound;
-    limits_.check(dt_);
+    limits_.check(dt_, parameters_.time_step_name);
 
     compute_forces();
     initialized_ = true;

@@ -52,6 +52,8 @@ namespace floe::dem
     Vec3   gravity          = Vec3(0.0, 0.0, -9.81); ///< g [m/s^2]
     double time_step        = 0.0;  ///< dt [s]; 0: time_step_fraction of the stable bound
     double time_step_fraction = default_step_fraction; ///< of the bound, in (0, 1], where time_step is 0 [-]
+    /// How the messages name the two above (a scene's own keys).
+    std::string time_step_name = "time_step", time_step_fraction_name = "time_step_fraction";
     double skin             = 0.0;  ///< Verlet-list skin [m]; 0 picks 0.1 x the mean diameter
     double max_impact_speed = 1.0;  ///< for the Hertz time-step limit [m/s]
     /// Cundall's local damping alpha in [0, 1) [-]: each component of a free particle's force

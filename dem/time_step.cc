@@ -136,13 +136,21 @@ namespace floe::dem
   }
 
   void
-  TimeStepLimits::check(const double dt) const
+  TimeStepLimits::check(const double dt, const std::string &parameter) const
   {
-    require_positive("time_step", dt, "s");
+    if (!(bound > 0.0) || !std::isfinite(bound))
+      {
+        std::ostringstream message;
+        message << "the stable bound of the time step is " << bound << " s (Rayleigh " << rayleigh << " s, "
+                << contact_time_name << " " << contact << " s, bond edge 2/omega_max " << bond
+                << " s): a material's stiffness or density is beyond what the arithmetic holds";
+        throw InputError(message.str());
+      }
+    require_positive(parameter, dt, "s");
     if (dt <= largest)
       return;
     std::ostringstream message;
-    message << "parameter 'time_step' = " << dt << " s exceeds the largest step " << largest
+    message << "parameter '" << parameter << "' = " << dt << " s exceeds the largest step " << largest
             << " s (Rayleigh dt_R = " << rayleigh << " s, " << contact_time_name << " = " << contact
             << " s, bond edge 2/omega_max = " << bond << " s; the default steps are fractions of the bound "
             << bound << " s set by the " << binding << " limit); use a time step in (0, " << largest

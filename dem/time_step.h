@@ -51,9 +51,10 @@ namespace floe::dem
     /// and the largest step; a step past the bound is marked as such.
     std::string describe(double dt) const;
 
-    /// Throws InputError, giving every limit, the bound and the largest step, when @p dt exceeds
-    /// the largest step.
-    void check(double dt) const;
+    /// Throws InputError, giving every limit, the bound and the largest step, when @p dt (the
+    /// scene's @p parameter) exceeds the largest step, and where the bound itself is not a
+    /// positive number (a material beyond the arithmetic).
+    void check(double dt, const std::string &parameter = "time_step") const;
   };
 
   /// Computes every limit for the particles, their materials, (optionally, may be null) their

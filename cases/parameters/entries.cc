@@ -25,10 +25,13 @@ namespace floe::cases
   void
   declare_material(dealii::ParameterHandler &prm, const dem::Material &defaults)
   {
-    prm.declare_entry("youngs modulus", default_text(defaults.youngs_modulus), Double(0), "E [Pa], > 0");
+    // The upper ends are beyond any solid's (diamond 1.2e12 Pa, osmium 22,600 kg/m^3) and keep a
+    // model material's time-step bounds and masses finite.
+    prm.declare_entry("youngs modulus", default_text(defaults.youngs_modulus), Double(0, 1e13),
+                      "E [Pa], in (0, 1e13]");
     prm.declare_entry("poisson ratio", default_text(defaults.poisson_ratio), Double(-1, 0.5),
                       "nu [-], in (-1, 0.5)");
-    prm.declare_entry("density", default_text(defaults.density), Double(0), "rho [kg/m^3], > 0");
+    prm.declare_entry("density", default_text(defaults.density), Double(0, 1e6), "rho [kg/m^3], in (0, 1e6]");
   }
 
   void

@@ -197,6 +197,18 @@ namespace floe::cases
             throw dem::InputError(where + not_declared(unknown, declared));
         }
     }
+
+    // A sheet that does not drift, on a structure that does not move, in still water, would run to
+    // its end time with nothing happening and say it was done.
+    void
+    require_something_moves(const Scene &scene)
+    {
+      const bool current = scene.water.enabled && scene.water.model.current_velocity.x() != 0.0;
+      if (scene.ice.drift_speed == 0.0 && scene.structure.rigid_velocity == dem::Vec3::Zero() && !current)
+        throw dem::InputError("parameter 'Ice/drift speed' = 0 m/s with the structure at rest (Structure/rigid "
+                              "velocity = 0, 0, 0) and no current (Water/current velocity): nothing would move the "
+                              "ice to the structure; give a drift speed > 0");
+    }
   } // namespace
 
   std::string
@@ -270,6 +282,7 @@ namespace floe::cases
     scene.structure.model.water.density = scene.water.enabled ? scene.water.model.density : 0.0;
     CouplingTopic::parse(prm, scene.coupling);
     scene.analysis.parse(prm);
+    require_something_moves(scene);
     return scene;
   }
 } // namespace floe::cases

@@ -119,6 +119,21 @@ TEST(SceneReader, AValueAnEntryDoesNotTakeIsRefusedWithTheValuesItTakes)
   EXPECT_EQ(refusal("", {"Ice/drift speed = 0.05", "Structure/mode = modal"}), ""); // valid values still read
 }
 
+TEST(SceneReader, AModulusBeyondAnySolidAndASceneWhereNothingMovesAreRefused)
+{
+  // A modulus of 1e300 Pa once reached the time step as 0 s and was reported as 'time_step'.
+  const std::string stiff = refusal("", {"Ice/youngs modulus=1e300"});
+  EXPECT_NE(stiff.find("'Ice/youngs modulus' = '1e300' is not valid: it takes a number in [0, 1e+13]"),
+            std::string::npos)
+    << stiff;
+  EXPECT_NE(refusal("", {"Structure/density=1e9"}).find("'Structure/density'"), std::string::npos);
+  const std::string still = refusal("", {"Ice/drift speed=0"});
+  EXPECT_NE(still.find("'Ice/drift speed' = 0 m/s with the structure at rest"), std::string::npos) << still;
+  // Something else moving the ice or the structure is a scene.
+  EXPECT_EQ(refusal("", {"Ice/drift speed=0", "Structure/rigid velocity=-0.05, 0, 0"}), "");
+  EXPECT_EQ(refusal("", {"Ice/drift speed=0", "Water/current velocity=0.1"}), "");
+}
+
 TEST(SceneReader, AnOverrideTakesAFilesSpacingAndNamesAWrongSection)
 {
   dealii::ParameterHandler prm;

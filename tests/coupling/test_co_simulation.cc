@@ -356,6 +356,22 @@ TEST(ImplicitExchange, LightConeBeyondTheExplicitBoundKeepsItsEnergyAndConverges
     EXPECT_NE(refusal(p, n).find("beyond the explicit exchange's stability bound"), std::string::npos) << n;
   coupling::CouplingParameters coupling;
   coupling.exchange = coupling::Exchange::implicit;
+  // Past a quarter of the contact time the window is refused all the same: the structure takes
+  // its mean load.
+  const auto          cone   = structure::Structure::make(p);
+  dem::System         system = sphere_scene(*cone, p, sphere_speed);
+  dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+  coupling.steps_per_exchange = 30;
+  try
+    {
+      coupling::CoSimulation loop(system, 0, cone.get(), coupling, timer);
+      ADD_FAILURE() << "an implicit window of 30 steps, past a quarter of the contact time, was accepted";
+    }
+  catch (const dem::InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("beyond the implicit exchange's bound"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("at most 29 steps per exchange"), std::string::npos) << e.what();
+    }
   Vec3   every_step = Vec3::Zero();
   double previous   = HUGE_VAL;
   for (const unsigned int n : {1u, 8u, 4u, 2u})

@@ -101,11 +101,24 @@ TEST(TimeStep, DefaultSceneIceGetsItsStepFromTheSharpBondEstimate)
   EXPECT_NE(limits.describe(1.01 * limits.bound).find("warning: the time step is past the bound"), std::string::npos);
   try
     {
-      limits.check(1.01 * limits.bond);
+      limits.check(1.01 * limits.bond, "Run/time step");
       ADD_FAILURE() << "a step above 2 / omega_max was accepted";
     }
   catch (const InputError &e)
     {
+      EXPECT_NE(std::string(e.what()).find("parameter 'Run/time step' = "), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find("exceeds the largest step"), std::string::npos) << e.what();
+    }
+  // A bound that is no number (a material beyond the arithmetic) blames the materials, not the step.
+  TimeStepLimits broken = limits;
+  broken.bound = 0.0;
+  try
+    {
+      broken.check(0.0, "Run/time step");
+      ADD_FAILURE() << "a bound of 0 s was accepted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("a material's stiffness or density"), std::string::npos) << e.what();
     }
 }
