@@ -80,13 +80,19 @@ namespace floe::coupling
            " (energy growing without input)");
     if (loaded_windows_ < windows_before_judging)
       return;
+    // Judged against the net work (the larger side's), or a share of what crossed where the ice's
+    // net work is small beside it (a structure ringing against the ice, the first contact's lag).
     const double crossed = std::max(crossed_dem_side_, crossed_structure_side_);
-    if (std::abs(e.mismatch()) > work_tolerance * crossed)
+    const double net     = std::max(std::abs(e.work_by_ice_dem_side), std::abs(e.work_by_ice_structure_side));
+    const double judged  = std::max(net, crossed_share_judged * crossed);
+    if (std::abs(e.mismatch()) > work_tolerance * judged)
       fail("the ice's work on the structure is " + joules(e.work_by_ice_dem_side) + " seen from the DEM but " +
            joules(e.work_by_ice_structure_side) + " seen from the structure: the interface " +
            (e.mismatch() < 0.0 ? "made " : "lost ") + joules(std::abs(e.mismatch())) + ", " +
-           std::to_string(std::lround(100.0 * std::abs(e.mismatch()) / crossed)) + " % of the " + joules(crossed) +
-           " that crossed it (at most " + std::to_string(std::lround(100 * work_tolerance)) +
+           std::to_string(std::lround(100.0 * std::abs(e.mismatch()) / judged)) + " % of " +
+           (judged == net ? "the net work, " + joules(net)
+                          : "a quarter of the " + joules(crossed) + " that crossed it window by window") +
+           " (at most " + std::to_string(std::lround(100 * work_tolerance)) +
            " % may): the exchange window is too long for the structure's response to the ice");
   }
 } // namespace floe::coupling

@@ -4,10 +4,13 @@
 // measured on both sides: on the DEM side as the sum over DEM steps of vertex load . vertex
 // velocity dt, on the structure side by its integrator. Serial staggering lags the load by one
 // window, so the two differ by that lag, not by their own size; and the structure can never hold
-// more energy than the ice gave it. Both bounds are shares of the energy that has crossed the
-// interface (each window's work, whatever its sign, summed), so they act on a small scene's
-// microjoules as on a large one's joules. A run that breaks either bound, or whose motion is no
-// longer finite, is unstable: check() stops it with dem::InstabilityError saying which bound and
+// more energy than the ice gave it. Both bounds are relative, so they act on a small scene's
+// microjoules as on a large one's joules: the first to the energy that has crossed the interface
+// (each window's work, whatever its sign, summed), the second to the ice's net work or a quarter
+// of what crossed, whichever is more (the light demo cone every 50 steps, whose two sides' net
+// work came out 3.6 times apart within a larger crossing, is caught; a stiff cone that barely
+// moves, whose net work is a sixteenth of what crossed, is not). A run that breaks either bound,
+// or whose motion is no longer finite, is unstable: check() stops it with dem::InstabilityError saying which bound and
 // what to change.
 #include "dem/checkpoint.h"
 #include "dem/vector.h"
@@ -59,10 +62,15 @@ namespace floe::coupling
       archive(loaded_windows_);
     }
 
-    /// The share of the energy that crossed the interface by which its two sides' accounts of
-    /// the ice's work may differ: a coupling that makes or loses more than this at the interface
-    /// does not give the structure's response.
+    /// The share of the ice's net work on the structure (or of crossed_share_judged of the energy
+    /// that crossed the interface, where that is more) by which its two sides' accounts may
+    /// differ: a coupling that makes or loses more than this at the interface does not give the
+    /// structure's response.
     static constexpr double work_tolerance = 0.25;
+    /// The share of the energy that crossed (window by window, whatever its sign) below which the
+    /// ice's net work is not the measure: a structure ringing against the ice exchanges more than
+    /// the ice gives it.
+    static constexpr double crossed_share_judged = 0.25;
     /// Windows with a load before the two sides are compared: the first contact's lag of one
     /// window is then a smaller share of what crossed.
     static constexpr unsigned long windows_before_judging = 4;
