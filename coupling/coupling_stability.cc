@@ -210,7 +210,7 @@ namespace floe::coupling
       append(line,
                               "; the contacts excite the elastic model up to 1 / (2 t_c) = %.4g Hz, which turns %.3g rad per "
                               "window", fastest_frequency(), turn);
-    if (turn > accurate_turn_per_window)
+    if (!implicit && turn > accurate_turn_per_window) // the lag's error, which iterating removes
       append(line,
                               " (beyond %.3g rad the interface's work is off by about a quarter of the turn: expect %.0f %%)",
                               accurate_turn_per_window, 100.0 * turn / 4.0);
