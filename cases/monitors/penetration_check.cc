@@ -13,6 +13,7 @@ namespace floe::cases
     , cone_(cone)
     , rest_(simulation.wall().vertices())
     , times_(interval, interval)
+    , interval_(interval)
   {}
 
   void
@@ -43,12 +44,24 @@ namespace floe::cases
         if (x.z() < -cone_.shaft_depth || x.z() > cone_.height_above_waterline)
           continue;
         const double from_axis = std::hypot(x.x() - cone_.centre.x(), x.y() - cone_.centre.y());
-        if (from_axis < cone_.radius_at(x.z()) - p.radius[i] - moved)
-          throw dem::InstabilityError("particle " + std::to_string(p.id[i]) +
-                                      " went through the structure's surface at t = " +
-                                      std::to_string(simulation_.system->time()) + " s (its centre is " +
-                                      std::to_string(cone_.radius_at(x.z()) - from_axis) +
-                                      " m inside); lower 'Run/time step'");
+        const double inside = cone_.radius_at(x.z()) - from_axis; // the centre's depth [m]
+        if (inside <= p.radius[i] + moved)
+          continue;
+        // Through the wall since the last check, it can be at most its travel since then inside
+        // (beyond its radius and the surface's motion); deeper, it came round an open edge.
+        const double travel = p.velocity[i].norm() * interval_;
+        const std::string advice =
+          inside <= p.radius[i] + moved + travel
+            ? "the contact could not stop it: lower 'Run/time step'"
+            : "deeper than it can have come through the wall since the last check (its speed " +
+                std::to_string(p.velocity[i].norm()) + " m/s x Run/force interval " + std::to_string(interval_) +
+                " s): it came in round the surface's open edge (the shaft's bottom at z = " +
+                std::to_string(-cone_.shaft_depth) + " m, or its top), as ice that has sunk or left the sheet "
+                "can; what let it get there (lost particles, a broken window) is the defect, not the step";
+        throw dem::InstabilityError("particle " + std::to_string(p.id[i]) + " is inside the structure's surface at t = " +
+                                    std::to_string(simulation_.system->time()) + " s (its centre " +
+                                    std::to_string(inside) + " m inside, at z = " + std::to_string(x.z()) + " m): " +
+                                    advice);
       }
   }
 } // namespace floe::cases

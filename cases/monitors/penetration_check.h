@@ -1,9 +1,11 @@
 #pragma once
 // The check that no particle went through the cone: every Run/force interval, a particle whose
 // centre lies inside the cone's surface at rest by more than its radius plus the surface's
-// largest displacement now has gone through the wall (the contact too soft for the speed, or the
-// step too long), and the run stops with dem::InstabilityError naming the particle, the time and
-// what to change.
+// largest displacement now is inside it, and the run stops with dem::InstabilityError naming the
+// particle, the time, where it is and what to change: within its travel since the last check of
+// the wall it went through it (the contact too soft for the speed, or the step too long); deeper,
+// it came round the surface's open edge (the soft cone's run of validation/iiv_f1 stopped on a
+// particle 0.146 m inside, from its broken window's lost ice), and the step is not to blame.
 #include "cases/monitor.h"
 #include "cases/simulation.h"
 #include "structure/cone_geometry.h"
@@ -31,5 +33,6 @@ namespace floe::cases
     structure::ConeGeometry cone_;
     std::vector<dem::Vec3>  rest_;
     SampleTimes             times_;
+    double                  interval_; ///< between checks [s]
   };
 } // namespace floe::cases

@@ -3,6 +3,7 @@
 // stands where the scene says, and the monitors' sample times do not drift.
 #include "cases/ice_sheet.h"
 #include "cases/monitor.h"
+#include "cases/monitors/penetration_check.h"
 #include "cases/parameters/entries.h"
 #include "cases/run.h"
 #include "cases/scene.h"
@@ -416,4 +417,38 @@ TEST(SceneParameters, ARunShorterThanHalfItsStepIsRefusedRatherThanDoneWithoutAS
                 std::string::npos)
         << e.what();
     }
+}
+
+TEST(PenetrationCheck, BlamesTheStepForAParticleJustThroughTheWallAndAnOpenEdgeForOneDeepInside)
+{
+  // A particle half a radius through the waterline wall, fast enough to have crossed it since the
+  // last check, went through it: the step. One at rest on the axis, 0.19 m inside, came round the
+  // surface's open edge (the soft cone's stop of validation/iiv_f1 blamed the step).
+  const cases::Scene scene = read({"Ice/width=0.1", "Ice/length=0.1", "Ice/drift speed=0.2"});
+  dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+  cases::Simulation simulation = scene.build(timer);
+  const structure::ConeGeometry &cone = scene.structure.model.cone;
+  const double interval = 1e-3;
+  cases::PenetrationCheck check(simulation, cone, interval);
+  dem::ParticleStore &p = simulation.system->particles();
+  const double        r = p.radius[0];
+  const auto message = [&](const dem::Vec3 &position, const dem::Vec3 &velocity) {
+    p.position[0] = position, p.velocity[0] = velocity;
+    try
+      {
+        check.start();
+      }
+    catch (const dem::InstabilityError &e)
+      {
+        return std::string(e.what());
+      }
+    return std::string();
+  };
+  EXPECT_EQ(message(p.position[0], p.velocity[0]), "") << "the sheet as built is outside the cone";
+  const std::string through = message(dem::Vec3(cone.centre.x() - cone.radius_at(0.0) + 1.5 * r, cone.centre.y(), 0.0),
+                                      dem::Vec3(r / interval, 0.0, 0.0));
+  EXPECT_NE(through.find("lower 'Run/time step'"), std::string::npos) << through;
+  const std::string deep = message(dem::Vec3(cone.centre.x(), cone.centre.y(), -0.05), dem::Vec3::Zero());
+  EXPECT_NE(deep.find("round the surface's open edge"), std::string::npos) << deep;
+  EXPECT_EQ(deep.find("Run/time step"), std::string::npos) << deep;
 }
