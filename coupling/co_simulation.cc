@@ -195,8 +195,27 @@ namespace floe::coupling
       {
         unpack(guess, window, displacement_, velocity_);
         map_->set_window_end(displacement_, velocity_);
-        for (step_in_window_ = 0; step_in_window_ < n; ++step_in_window_)
-          step_in_window(dem_step);
+        try
+          {
+            for (step_in_window_ = 0; step_in_window_ < n; ++step_in_window_)
+              step_in_window(dem_step);
+          }
+        catch (const dem::InstabilityError &e)
+          {
+            // back to the window's start, so that what the run writes is a whole state
+            step_in_window_ = 0;
+            map_->window_mean_load(n);
+            window_start_.seekg(0);
+            system_.load_state(window_start_);
+            account_ = account_at_start;
+            throw dem::InstabilityError(std::string(e.what()) + " (in iteration " + std::to_string(iteration + 1) +
+                                        " of the implicit exchange's window from t = " +
+                                        std::to_string(system_.time()) +
+                                        " s, against a relaxed guess of the surface's motion: lower 'Coupling/"
+                                        "implicit initial relaxation' (now " +
+                                        std::to_string(parameters_.implicit_initial_relaxation) +
+                                        ") or 'Coupling/steps per exchange' (now " + std::to_string(n) + "))");
+          }
         step_in_window_ = 0;
         const Eigen::VectorXd answer = answer_to(map_->window_mean_load(n), start);
         {
@@ -283,7 +302,11 @@ namespace floe::coupling
         structure_->restore(structure_state);
       if (!implicit())
         return;
-      archive(iterations_);
+      archive(iterations_.windows);
+      archive(iterations_.iterations);
+      archive(iterations_.not_converged);
+      archive(iterations_.most_in_a_window);
+      archive(iterations_.largest_residual);
       relaxation_.archive_state(archive);
       archive(window_end_state_);
     });

@@ -2,6 +2,7 @@
 
 #include "dem/input_error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -38,6 +39,12 @@ namespace floe::cases
   {
     const double              moved = surface_displacement();
     const dem::ParticleStore &p     = simulation_.system->particles();
+    // How far a particle can have come since the last check: the fastest particle's speed now
+    // (one slowed by the wall was faster) over the time since then (a step at least).
+    double fastest = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      fastest = std::max(fastest, p.velocity[i].norm());
+    const double travel = fastest * std::max(interval_, simulation_.system->time_step());
     for (std::size_t i = 0; i < p.size(); ++i)
       {
         const dem::Vec3 &x = p.position[i];
@@ -47,17 +54,17 @@ namespace floe::cases
         const double inside = cone_.radius_at(x.z()) - from_axis; // the centre's depth [m]
         if (inside <= p.radius[i] + moved)
           continue;
-        // Through the wall since the last check, it can be at most its travel since then inside
-        // (beyond its radius and the surface's motion); deeper, it came round an open edge.
-        const double travel = p.velocity[i].norm() * interval_;
+        // Through the wall since the last check, it can be at most that travel inside (beyond
+        // its radius and the surface's motion); deeper, it most likely came round an open edge.
         const std::string advice =
           inside <= p.radius[i] + moved + travel
             ? "the contact could not stop it: lower 'Run/time step'"
-            : "deeper than it can have come through the wall since the last check (its speed " +
-                std::to_string(p.velocity[i].norm()) + " m/s x Run/force interval " + std::to_string(interval_) +
-                " s): it came in round the surface's open edge (the shaft's bottom at z = " +
-                std::to_string(-cone_.shaft_depth) + " m, or its top), as ice that has sunk or left the sheet "
-                "can; what let it get there (lost particles, a broken window) is the defect, not the step";
+            : "deeper than any particle moving as fast as the fastest now (" + std::to_string(fastest) +
+                " m/s) can have come through the wall since the last check: it most likely came in round the "
+                "surface's open edge (the shaft's bottom at z = " + std::to_string(-cone_.shaft_depth) +
+                " m, or its top), as ice that has sunk or left the sheet can, and what let it get there (lost "
+                "particles, a broken window) is the defect; if it came through the wall faster, lower 'Run/time "
+                "step'";
         throw dem::InstabilityError("particle " + std::to_string(p.id[i]) + " is inside the structure's surface at t = " +
                                     std::to_string(simulation_.system->time()) + " s (its centre " +
                                     std::to_string(inside) + " m inside, at z = " + std::to_string(x.z()) + " m): " +

@@ -450,5 +450,5 @@ TEST(PenetrationCheck, BlamesTheStepForAParticleJustThroughTheWallAndAnOpenEdgeF
   EXPECT_NE(through.find("lower 'Run/time step'"), std::string::npos) << through;
   const std::string deep = message(dem::Vec3(cone.centre.x(), cone.centre.y(), -0.05), dem::Vec3::Zero());
   EXPECT_NE(deep.find("round the surface's open edge"), std::string::npos) << deep;
-  EXPECT_EQ(deep.find("Run/time step"), std::string::npos) << deep;
+  EXPECT_NE(deep.find("z = -0.05"), std::string::npos) << deep;
 }
