@@ -283,7 +283,7 @@ namespace floe::dem
       message << ", the shortest formed at " << shortest << " of the sum of the radii";
     message << "). The time step is " << dt_ << " s, the computed bound " << limits_.bound << " s ("
             << limits_.binding << "), the largest step " << limits_.largest
-            << " s; reduce time_step, or check the forces of the scene";
+            << " s; reduce " << parameters_.time_step_name << ", or check the forces of the scene";
     throw InstabilityError(message.str());
   }
 

@@ -25,10 +25,11 @@ namespace floe::cases
   void
   declare_material(dealii::ParameterHandler &prm, const dem::Material &defaults)
   {
-    // The upper ends are beyond any solid's (diamond 1.2e12 Pa, osmium 22,600 kg/m^3) and keep a
-    // model material's time-step bounds and masses finite.
-    prm.declare_entry("youngs modulus", default_text(defaults.youngs_modulus), Double(0, 1e13),
-                      "E [Pa], in (0, 1e13]");
+    // The upper ends leave room for a model material far stiffer or heavier than any solid
+    // (diamond 1.2e12 Pa, osmium 22,600 kg/m^3: a structure stiff and heavy enough to stand for a
+    // rigid one) and keep the time-step bounds and masses finite.
+    prm.declare_entry("youngs modulus", default_text(defaults.youngs_modulus), Double(0, 1e15),
+                      "E [Pa], in (0, 1e15]");
     prm.declare_entry("poisson ratio", default_text(defaults.poisson_ratio), Double(-1, 0.5),
                       "nu [-], in (-1, 0.5)");
     prm.declare_entry("density", default_text(defaults.density), Double(0, 1e6), "rho [kg/m^3], in (0, 1e6]");

@@ -123,7 +123,7 @@ TEST(SceneReader, AModulusBeyondAnySolidAndASceneWhereNothingMovesAreRefused)
 {
   // A modulus of 1e300 Pa once reached the time step as 0 s and was reported as 'time_step'.
   const std::string stiff = refusal("", {"Ice/youngs modulus=1e300"});
-  EXPECT_NE(stiff.find("'Ice/youngs modulus' = '1e300' is not valid: it takes a number in [0, 1e+13]"),
+  EXPECT_NE(stiff.find("'Ice/youngs modulus' = '1e300' is not valid: it takes a number in [0, 1e+15]"),
             std::string::npos)
     << stiff;
   EXPECT_NE(refusal("", {"Structure/density=1e9"}).find("'Structure/density'"), std::string::npos);
