@@ -185,6 +185,18 @@ namespace floe::coupling
       window_start_.clear();
       system_.save_state(window_start_);
     }
+    // The DEM and the account back at the window's start, and what to change when it fails.
+    const auto back_to_start = [&] {
+      TimerOutput::Scope scope(timer_, "mapping");
+      window_start_.seekg(0);
+      system_.load_state(window_start_);
+      account_ = account_at_start;
+    };
+    const auto what_to_change = [&] {
+      return "lower 'Coupling/implicit initial relaxation' (now " +
+             std::to_string(parameters_.implicit_initial_relaxation) + ") or 'Coupling/steps per exchange' (now " +
+             std::to_string(n) + ")";
+    };
     const double          window   = structure_->time_step();
     const Eigen::VectorXd at_start = pack(map_->start_displacement(), map_->start_velocity(), window);
     Eigen::VectorXd guess = answer_to(map_->last_mean_load(), start), best = guess;
@@ -205,32 +217,21 @@ namespace floe::coupling
             // back to the window's start, so that what the run writes is a whole state
             step_in_window_ = 0;
             map_->window_mean_load(n);
-            window_start_.seekg(0);
-            system_.load_state(window_start_);
-            account_ = account_at_start;
+            back_to_start();
             throw dem::InstabilityError(std::string(e.what()) + " (in iteration " + std::to_string(iteration + 1) +
                                         " of the implicit exchange's window from t = " +
                                         std::to_string(system_.time()) +
-                                        " s, against a relaxed guess of the surface's motion: lower 'Coupling/"
-                                        "implicit initial relaxation' (now " +
-                                        std::to_string(parameters_.implicit_initial_relaxation) +
-                                        ") or 'Coupling/steps per exchange' (now " + std::to_string(n) + "))");
+                                        " s, against a relaxed guess of the surface's motion: " + what_to_change() +
+                                        ")");
           }
         step_in_window_ = 0;
         const Eigen::VectorXd answer = answer_to(map_->window_mean_load(n), start);
-        {
-          TimerOutput::Scope scope(timer_, "mapping");
-          window_start_.seekg(0);
-          system_.load_state(window_start_);
-          account_ = account_at_start;
-        }
+        back_to_start();
         ++iteration;
         if (!answer.allFinite())
           throw dem::InstabilityError("the implicit exchange diverged at t = " + std::to_string(system_.time()) +
                                       " s: the structure's motion is not finite after " + std::to_string(iteration) +
-                                      " iterations of the window; lower 'Coupling/implicit initial relaxation' (now " +
-                                      std::to_string(parameters_.implicit_initial_relaxation) +
-                                      ") or 'Coupling/steps per exchange' (now " + std::to_string(n) + ")");
+                                      " iterations of the window; " + what_to_change());
         const double motion   = (answer - at_start).norm();
         const double residual = (answer - guess).norm() / std::max(motion, 1e-12 * answer.norm() + 1e-300);
         if (residual < best_residual)
