@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <optional>
+#include <tuple>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -259,7 +262,49 @@ namespace floe::cases
     DroppedParticles dropped;
     dropped.cleared_downstream = system.n_dropped_through(dem::BoxFace::upper_x);
     dropped.cleared_below      = system.n_dropped_through(dem::BoxFace::lower_z);
-    dropped.lost = system.n_dropped_particles() - dropped.cleared_downstream - dropped.cleared_below;
+    dropped.lost_upstream      = system.n_dropped_through(dem::BoxFace::lower_x);
+    dropped.lost_sides         = system.n_dropped_through(dem::BoxFace::lower_y) +
+                         system.n_dropped_through(dem::BoxFace::upper_y);
+    dropped.lost_above = system.n_dropped_through(dem::BoxFace::upper_z);
+    dropped.lost       = dropped.lost_upstream + dropped.lost_sides + dropped.lost_above;
     return dropped;
+  }
+
+  std::string
+  lost_particles_warning(const dem::System &system, DroppedParticles &reported)
+  {
+    const DroppedParticles now = dropped_particles(system);
+    if (now.lost == reported.lost)
+      return "";
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "warning: %zu particles lost at t = %.4g s (upstream %zu, through the sides %zu, above %zu): a sound "
+                  "run loses none",
+                  now.lost, system.time(), now.lost_upstream, now.lost_sides, now.lost_above);
+    std::string warning = line;
+    using dem::BoxFace;
+    const std::array<std::tuple<const char *, std::size_t, std::size_t, std::vector<BoxFace>>, 3> faces{{
+      {"the upstream face", now.lost_upstream, reported.lost_upstream, {BoxFace::lower_x}},
+      {"a side", now.lost_sides, reported.lost_sides, {BoxFace::lower_y, BoxFace::upper_y}},
+      {"the top", now.lost_above, reported.lost_above, {BoxFace::upper_z}}}};
+    for (const auto &[name, count, before, box_faces] : faces)
+      {
+        if (count == before)
+          continue;
+        std::optional<dem::DroppedParticle> last;
+        for (const BoxFace face : box_faces)
+          if (const auto &p = system.last_dropped_through(face); p && (!last || p->time > last->time))
+            last = p;
+        if (!last)
+          continue; // dropped before this process started (a restart): no record
+        std::snprintf(line, sizeof line,
+                      "; the last through %s: particle %u at t = %.4g s, at (%.3f, %.3f, %.3f) m, moving (%.3g, %.3g, "
+                      "%.3g) m/s",
+                      name, last->id, last->time, last->position.x(), last->position.y(), last->position.z(),
+                      last->velocity.x(), last->velocity.y(), last->velocity.z());
+        warning += line;
+      }
+    reported = now;
+    return warning;
   }
 } // namespace floe::cases

@@ -13,6 +13,7 @@
 #include "dem/system.h"
 #include "structure/cone_geometry.h"
 
+#include <string>
 #include <vector>
 
 namespace floe::cases
@@ -52,7 +53,15 @@ namespace floe::cases
   {
     std::size_t cleared_downstream = 0;
     std::size_t cleared_below      = 0;
-    std::size_t lost               = 0;
+    std::size_t lost_upstream      = 0;
+    std::size_t lost_sides         = 0; ///< through either side
+    std::size_t lost_above         = 0;
+    std::size_t lost               = 0; ///< the three above
   };
   DroppedParticles dropped_particles(const dem::System &system);
+
+  /// A warning for the particles lost since @p reported (the counts last warned of, updated):
+  /// how many through each face, and the last one through each face whose count grew, where it
+  /// was and how it moved. Empty if none was lost since.
+  std::string lost_particles_warning(const dem::System &system, DroppedParticles &reported);
 } // namespace floe::cases

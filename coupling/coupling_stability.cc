@@ -101,15 +101,13 @@ namespace floe::coupling
     /// The largest ratio of the ice's mass in contact to the structure's apparent mass over one
     /// window, by power iteration on G x = sqrt(m_i) a(sqrt(m_i) x): the normal loads sqrt(m_i) x
     /// pressed on the patch and the mean normal acceleration a they give the structure over its
-    /// first window from rest, v / window. The modal model holds the load over the window; Newmark
-    /// ramps it from the previous step's (none) to it, so its first window takes half the impulse
-    /// and a = 2 v / window: (M + window^2 K / 4)^-1 f, the mass and the stiffness the load meets.
+    /// first window from rest, v / window (both models hold the load over the window; Newmark's
+    /// answer is (M + window^2 K / 4)^-1 f, the mass and the stiffness the load meets).
     double
     largest_ice_to_structure_mass(structure::Structure &structure, const ContactPatch &patch)
     {
       constexpr int    max_iterations = 100;
       constexpr double tolerance      = 1e-4;
-      const double impulse_share = structure.mode() == structure::StructureMode::elastic ? 0.5 : 1.0;
       const std::vector<double> rest = structure.state();
       const std::size_t         n    = patch.ice_mass.size();
       std::vector<Eigen::Vector3d> load(structure.surface_vertices().size(), Eigen::Vector3d::Zero());
@@ -130,7 +128,7 @@ namespace floe::coupling
               double normal_velocity = 0.0;
               for (std::size_t k = 0; k < patch.vertex[c].size(); ++k)
                 normal_velocity -= patch.share[c][k] * patch.normal[c][k].dot(v[patch.vertex[c][k]]);
-              y[c] = std::sqrt(patch.ice_mass[c]) * normal_velocity / (impulse_share * structure.time_step());
+              y[c] = std::sqrt(patch.ice_mass[c]) * normal_velocity / structure.time_step();
             }
           const double previous = ratio;
           ratio                 = x.dot(y);
@@ -145,17 +143,17 @@ namespace floe::coupling
 
   double
   staggered_contact_growth(const double mass_ratio, const double damping_ratio, const double contact_time,
-                           const double time_step, const unsigned int steps_per_exchange, const bool load_ramped)
+                           const double time_step, const unsigned int steps_per_exchange)
   {
     if (!(mass_ratio < HUGE_VAL) || !(contact_time < HUGE_VAL))
       return 0.0;
     // In the sphere's units (m = 1): k from t_c = pi sqrt(m / k); the structure a free mass mu.
     const double k = std::pow(M_PI / contact_time, 2), c = 2.0 * damping_ratio * std::sqrt(k);
     const double dt = time_step, window = steps_per_exchange * dt;
-    // The sphere's x, v, a; the surface's x, v at the window's ends; the load the structure took last.
-    using State = Eigen::Matrix<double, 8, 1>;
-    Eigen::Matrix<double, 8, 8> map;
-    for (int j = 0; j < 8; ++j)
+    // The sphere's x, v, a; the surface's x, v at the window's ends.
+    using State = Eigen::Matrix<double, 7, 1>;
+    Eigen::Matrix<double, 7, 7> map;
+    for (int j = 0; j < 7; ++j)
       {
         State s = State::Unit(j);
         double x = s[0], v = s[1], a = s[2], load = 0.0;
@@ -168,11 +166,10 @@ namespace floe::coupling
             v = half + 0.5 * dt * force, a = force;
             load -= force / steps_per_exchange;
           }
-        // Newmark takes the load as the step's end value, trapezoidal with the last one.
-        const double acting = load_ramped ? 0.5 * (s[7] + load) : load;
-        const double next_v = s[6] + window * acting / mass_ratio;
-        const double next_x = s[5] + window * s[6] + 0.5 * window * window * acting / mass_ratio;
-        map.col(j) << x, v, a, s[5], s[6], next_x, next_v, load;
+        // The structure holds the window's mean load over the next window.
+        const double next_v = s[6] + window * load / mass_ratio;
+        const double next_x = s[5] + window * s[6] + 0.5 * window * window * load / mass_ratio;
+        map.col(j) << x, v, a, s[5], s[6], next_x, next_v;
       }
     const double radius = map.eigenvalues().cwiseAbs().maxCoeff();
     return std::max(0.0, std::pow(radius, contact_time / window) - 1.0);
@@ -312,8 +309,7 @@ namespace floe::coupling
     const double ice_to_structure = largest_ice_to_structure_mass(structure, patch);
     s.mass_ratio                  = ice_to_structure > 0.0 ? 1.0 / ice_to_structure : HUGE_VAL;
     const auto growth = [&](const unsigned int n) {
-      return staggered_contact_growth(s.mass_ratio, s.damping_ratio, s.contact_time, s.time_step, n,
-                                      structure.mode() == structure::StructureMode::elastic);
+      return staggered_contact_growth(s.mass_ratio, s.damping_ratio, s.contact_time, s.time_step, n);
     };
     const unsigned int n  = static_cast<unsigned int>(std::lround(s.window / s.time_step));
     s.growth_per_contact  = growth(n);

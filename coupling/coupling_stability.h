@@ -16,8 +16,7 @@
 // exactly as the loop is (velocity Verlet for the sphere against the surface interpolated over
 // the window, the structure a window ahead under the window's mean load), gives the growth of
 // the contact's motion per contact time: the bound is a doubling (the run's energy checks would
-// stop it within a few contacts). The modal model holds the window's load over the next; Newmark
-// (elastic) ramps it from the last one's, half a window more of lag, which the model takes too.
+// stop it within a few contacts). Both structural models hold the window's load over the next.
 // Undamped contacts grow slowly at any window (a few percent per contact time, the energy the
 // lag adds), which the run's checks watch; the ice's damped contacts (restitution 0.1) do not
 // grow at all while mu >= 1 (from one DEM step to twice the contact time, the tests), grow at
@@ -90,10 +89,9 @@ namespace floe::coupling
   /// The linear model's growth of a sphere's contact motion per contact time [-] (0: decays or
   /// keeps), exchanging every @p steps_per_exchange DEM steps of @p time_step, for a contact time
   /// @p contact_time [s], damping ratio @p damping_ratio and mass ratio @p mass_ratio (of the
-  /// structure's mass to the sphere's); @p load_ramped: the structure takes each window's load as
-  /// the end value of a ramp from the last one's (Newmark), else holds it over the window (modal).
+  /// structure's mass to the sphere's); the structure holds each window's mean load over the next.
   double staggered_contact_growth(double mass_ratio, double damping_ratio, double contact_time, double time_step,
-                                  unsigned int steps_per_exchange, bool load_ramped);
+                                  unsigned int steps_per_exchange);
 
   /// Assesses @p structure (its time step set, at rest, unloaded: the loop's state before its
   /// first DEM step, which is put back after) against the ice of @p system meeting @p wall, the

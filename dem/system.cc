@@ -330,7 +330,11 @@ namespace floe::dem
     if (parameters_.domain)
       for (std::size_t i = 0; i < particles_.size(); ++i)
         if (keep[i] = parameters_.domain->contains(particles_.position[i]); !keep[i])
-          ++n_dropped_[static_cast<std::size_t>(parameters_.domain->face_left(particles_.position[i]))];
+          {
+            const auto face = static_cast<std::size_t>(parameters_.domain->face_left(particles_.position[i]));
+            ++n_dropped_[face];
+            last_dropped_[face] = DroppedParticle{particles_.id[i], time_, particles_.position[i], particles_.velocity[i]};
+          }
 
     const std::vector<std::uint32_t> new_to_old = neighbours_.sort_order(particles_, skin_, keep);
     std::vector<std::uint32_t> old_to_new(particles_.size(), invalid_slot);

@@ -46,6 +46,16 @@ namespace floe::dem
     BoxFace face_left(const Vec3 &x) const;
   };
 
+  /// A particle as the domain dropped it: its permanent id, the time, where it was and how it
+  /// moved (the last state it had in the system).
+  struct DroppedParticle
+  {
+    std::uint32_t id       = 0;
+    double        time     = 0.0;          ///< [s]
+    Vec3          position = Vec3::Zero(); ///< [m]
+    Vec3          velocity = Vec3::Zero(); ///< [m/s]
+  };
+
   /// Scene-level settings of the integration (SI units).
   struct SystemParameters
   {
@@ -146,6 +156,12 @@ namespace floe::dem
     /// Particles dropped on leaving the domain, in all and through one face.
     std::size_t   n_dropped_particles() const;
     std::size_t   n_dropped_through(const BoxFace face) const { return n_dropped_[static_cast<std::size_t>(face)]; }
+    /// The last particle dropped through @p face by this process (a checkpoint does not keep it:
+    /// it is for the messages that say where ice is lost), if any.
+    const std::optional<DroppedParticle> &last_dropped_through(const BoxFace face) const
+    {
+      return last_dropped_[static_cast<std::size_t>(face)];
+    }
     std::size_t   n_rebuilds() const { return n_rebuilds_; }
     std::size_t   n_bonds_initial() const { return n_bonds_initial_; }
     std::size_t   n_particles_added() const { return n_added_; }       ///< by add_particles()
@@ -212,6 +228,7 @@ namespace floe::dem
     std::uint64_t n_steps_   = 0;
     std::uint64_t n_particle_steps_ = 0;
     std::array<std::size_t, n_box_faces> n_dropped_{}; ///< by BoxFace
+    std::array<std::optional<DroppedParticle>, n_box_faces> last_dropped_{}; ///< by BoxFace
 
     std::size_t   n_rebuilds_ = 0;
     std::size_t   n_bonds_initial_ = 0;

@@ -97,6 +97,8 @@ namespace floe::structure
     effective *= c0 + (1.0 - alpha_) * c3 * mass_damping_;
     effective.add((1.0 - alpha_) * (1.0 + c3 * stiffness_damping_), model.stiffness_matrix());
     solver_ = std::make_unique<SparseCholesky>(effective);
+    if (alpha_ > 0.0)
+      mass_solver_ = std::make_unique<SparseCholesky>(model.mass_matrix());
     for (FeVector *x : {&u_, &v_, &a_, &f_, &rhs_, &y_mass_, &y_stiffness_, &u_next_})
       *x = model.make_vector();
   }
@@ -105,6 +107,8 @@ namespace floe::structure
   NewmarkIntegrator::set_state(const FeVector &u, const FeVector &v, const FeVector &f)
   {
     u_ = u, v_ = v, f_ = f;
+    if (alpha_ == 0.0)
+      return; // the average acceleration's step needs no acceleration
     // M a = f - C v - K u.
     rhs_ = f;
     model_.stiffness_matrix().vmult(y_stiffness_, u);
@@ -117,13 +121,62 @@ namespace floe::structure
         rhs_.add(-stiffness_damping_, y_stiffness_);
       }
     model_.constraints().set_zero(rhs_);
-    SparseCholesky(model_.mass_matrix()).solve(a_, rhs_);
+    mass_solver_->solve(a_, rhs_);
     model_.constraints().set_zero(a_);
   }
 
   void
-  NewmarkIntegrator::advance(const FeVector &f_next)
+  NewmarkIntegrator::hold_load(const FeVector &f)
   {
+    // M (a+ - a) = f - f_n: the equation of motion at the step's start under the new load.
+    rhs_.equ(1.0, f);
+    rhs_.add(-1.0, f_);
+    if (rhs_.linfty_norm() == 0.0)
+      return;
+    model_.constraints().set_zero(rhs_);
+    FeVector &jump = u_next_;
+    mass_solver_->solve(jump, rhs_);
+    model_.constraints().set_zero(jump);
+    a_ += jump;
+    f_ = f;
+  }
+
+  void
+  NewmarkIntegrator::advance(const FeVector &f)
+  {
+    if (alpha_ == 0.0)
+      average_acceleration_step(f);
+    else
+      hht_step(f);
+  }
+
+  void
+  NewmarkIntegrator::average_acceleration_step(const FeVector &f)
+  {
+    // The trapezoidal rule on M v' = f - C v - K u, u' = v: u_n+1 - u_n = dt (v_n + v_n+1) / 2 and
+    // (4 M / dt^2 + 2 C / dt + K) u_n+1 = M (4 u_n / dt^2 + 4 v_n / dt) + 2 C u_n / dt - K u_n + 2 f.
+    const double c0 = 4.0 / (dt_ * dt_), c1 = 4.0 / dt_, c3 = 2.0 / dt_;
+    y_mass_.equ(c0 + c3 * mass_damping_, u_);
+    y_mass_.add(c1, v_);
+    y_stiffness_.equ(c3 * stiffness_damping_ - 1.0, u_);
+    mass_and_stiffness_.vmult(rhs_, y_mass_, y_stiffness_);
+    rhs_.add(2.0, f);
+    model_.constraints().set_zero(rhs_);
+    solver_->solve(u_next_, rhs_);
+
+    FeVector &du = y_mass_;
+    du.equ(1.0, u_next_);
+    du.add(-1.0, u_);
+    external_work_ += f * du;
+    v_.sadd(-1.0, 2.0 / dt_, du);
+    u_.swap(u_next_);
+    f_ = f;
+  }
+
+  void
+  NewmarkIntegrator::hht_step(const FeVector &f)
+  {
+    hold_load(f);
     const double c0 = 1.0 / (beta_ * dt_ * dt_), c1 = 1.0 / (beta_ * dt_), c2 = 0.5 / beta_ - 1.0;
     const double c3 = gamma_ / (beta_ * dt_), c4 = 1.0 - gamma_ / beta_, c5 = dt_ * (1.0 - 0.5 * gamma_ / beta_);
     // The damping terms' known part w (C w enters the right-hand side), then
@@ -140,7 +193,7 @@ namespace floe::structure
     y_stiffness_.add(-alpha_, u_);
 
     mass_and_stiffness_.vmult(rhs_, y_mass_, y_stiffness_);
-    rhs_.add(1.0 - alpha_, f_next, alpha_, f_);
+    rhs_.add(1.0, f_);
     model_.constraints().set_zero(rhs_);
     solver_->solve(u_next_, rhs_);
 
@@ -148,14 +201,13 @@ namespace floe::structure
     FeVector &du = y_mass_;
     du.equ(1.0, u_next_);
     du.add(-1.0, u_);
-    external_work_ += 0.5 * (f_ * du + f_next * du);
+    external_work_ += f_ * du;
     FeVector &a_next = y_stiffness_;
     a_next.equ(c0, du);
     a_next.add(-c1, v_, -c2, a_);
     v_.add(dt_ * (1.0 - gamma_), a_, dt_ * gamma_, a_next);
     a_ = a_next;
     u_.swap(u_next_);
-    f_ = f_next;
   }
 
   std::vector<double>

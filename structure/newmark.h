@@ -2,9 +2,18 @@
 // Implicit time integration of M u'' + C u' + K u = f (physics.md section 7) with the HHT-alpha
 // method; alpha = 0 is Newmark's average acceleration (unconditionally stable, no numerical
 // damping: the free undamped system keeps its energy exactly), alpha in (0, 1/3] damps the
-// highest frequencies. C = a M + b K (Rayleigh). The time step is fixed, so the effective matrix
-// is constant: it is factorized once (sparse Cholesky) and every step costs one fused product with
-// M and K (MassStiffnessProduct) and one pair of triangular solves.
+// highest frequencies. C = a M + b K (Rayleigh). The load is held over each step, as the coupling
+// gives it (the window's mean load: the DEM's impulse over the window and its work on the surface,
+// whose motion the DEM takes as linear between the step's ends): where it changes from one step
+// to the next, the acceleration jumps by M^-1 (f_n+1 - f_n) at the step's start, and the loads'
+// work over the step is f_n+1 . (u_n+1 - u_n), the DEM's. (Taking the window's mean as the end
+// value of a ramp from the last window's instead lags the load by half a window, and a light
+// structure that follows its load then takes more work than the ice gave: the elastic light cone
+// exchanging every 10 steps made 35 % less mean load than every step's.) For alpha = 0 the step
+// is the trapezoidal rule in u and v, the same scheme, which needs no acceleration and so no
+// M^-1. The time step is fixed, so the effective matrix (and for HHT the mass matrix) is
+// constant: factorized once (sparse Cholesky); every step costs one fused product with M and K
+// (MassStiffnessProduct) and one pair of triangular solves (HHT: two where the load changed).
 #include "structure/elastic_model.h"
 #include "structure/sparse_cholesky.h"
 
@@ -46,28 +55,36 @@ namespace floe::structure
     /// Starts from u, v under the load f (the acceleration follows from the equation of motion).
     void set_state(const FeVector &u, const FeVector &v, const FeVector &f);
 
-    /// One step to t + dt with the load @p f_next at the end of the step.
-    void advance(const FeVector &f_next);
+    /// One step to t + dt under the load @p f held over the step.
+    void advance(const FeVector &f);
 
     const FeVector &displacement() const { return u_; }
     const FeVector &velocity() const { return v_; }
     double time_step() const { return dt_; }
 
-    /// u, v, a, f and the work so far, one after the other (a checkpoint); restore() takes
-    /// them back (std::invalid_argument for another size).
+    /// u, v, a (HHT's; unused for alpha = 0), f and the work so far, one after the other (a
+    /// checkpoint); restore() takes them back (std::invalid_argument for another size).
     std::vector<double> state() const;
     void                restore(const std::vector<double> &state);
 
     double kinetic_energy() const; ///< v^T M v / 2 [J]
     double strain_energy() const;  ///< u^T K u / 2 [J]
-    /// Work of the loads so far, sum of (f_n + f_n+1)/2 . (u_n+1 - u_n) [J].
+    /// Work of the loads so far, sum of f_n+1 . (u_n+1 - u_n) [J] (each step's held load).
     double external_work() const { return external_work_; }
     double factorization_seconds() const { return solver_->factorization_seconds(); }
 
   private:
+    /// alpha = 0: the trapezoidal rule in u and v, which needs neither the acceleration nor M^-1.
+    void average_acceleration_step(const FeVector &f);
+    /// alpha > 0: HHT's step from the acceleration, which jumps with the load (hold_load()).
+    void hht_step(const FeVector &f);
+    /// f_n := @p f, and the acceleration with it: a_n += M^-1 (f - f_n).
+    void hold_load(const FeVector &f);
+
     const ElasticModel &model_;
     double dt_, alpha_, beta_, gamma_, mass_damping_, stiffness_damping_;
-    std::unique_ptr<SparseCholesky> solver_; ///< of the effective matrix
+    std::unique_ptr<SparseCholesky> solver_;      ///< of the effective matrix
+    std::unique_ptr<SparseCholesky> mass_solver_; ///< of M (HHT only): the acceleration's jump where the load does
     MassStiffnessProduct            mass_and_stiffness_;
     FeVector u_, v_, a_, f_, rhs_, y_mass_, y_stiffness_, u_next_;
     double   external_work_ = 0.0;

@@ -58,9 +58,8 @@ namespace floe::structure
     std::size_t                         n_fe_cells() const;
 
     /// One structural step under the loads @p vertex_loads [N] (the force on the structure at
-    /// each surface vertex), the load of the step: the modal model holds it constant over the
-    /// step; Newmark / HHT take it as the load at the step's end (trapezoidal in time with the
-    /// previous step's).
+    /// each surface vertex), held over the step (the exchange window's mean load), by the modal
+    /// model and by Newmark / HHT alike.
     /// A rigid structure throws std::logic_error: nothing advances it.
     virtual void advance(const std::vector<Eigen::Vector3d> &vertex_loads);
 

@@ -30,7 +30,7 @@ namespace floe::cases
   }
 
   void
-  Progress::print(const Clock::time_point now) const
+  Progress::print(const Clock::time_point now)
   {
     const dem::System &system  = *simulation_.system;
     const double       seconds = std::chrono::duration<double>(now - start_).count();
@@ -46,6 +46,8 @@ namespace floe::cases
                 rate, system.broken_bonds().size(), dropped.cleared_downstream + dropped.cleared_below, dropped.lost,
                 refused.c_str(),
                 (end_time_ - system.time()) / system.time_step() * n / rate);
+    if (const std::string lost = lost_particles_warning(system, lost_reported_); !lost.empty())
+      std::printf("%s\n", lost.c_str());
     std::fflush(stdout);
   }
 } // namespace floe::cases

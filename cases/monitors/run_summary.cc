@@ -44,6 +44,7 @@ namespace floe::cases
     const DroppedParticles dropped       = dropped_particles(system);
     summary["particles_cleared"]         = {{"downstream", dropped.cleared_downstream}, {"below", dropped.cleared_below}};
     summary["lost_particles"]            = dropped.lost;
+    summary["lost_by_face"] = {{"upstream", dropped.lost_upstream}, {"sides", dropped.lost_sides}, {"above", dropped.lost_above}};
     summary["energy"]                    = energy();
     summary["structure"]                 = structure();
     ordered_json split{{"dem", 0.0}, {"mapping", 0.0}, {"structure", 0.0}, {"output", 0.0}};

@@ -452,3 +452,35 @@ TEST(PenetrationCheck, BlamesTheStepForAParticleJustThroughTheWallAndAnOpenEdgeF
   EXPECT_NE(deep.find("round the surface's open edge"), std::string::npos) << deep;
   EXPECT_NE(deep.find("z = -0.05"), std::string::npos) << deep;
 }
+
+TEST(LostParticles, TheWarningSaysHowManyLeftThroughEachFaceAndWhereTheLastOneDid)
+{
+  // Three spheres leave a box: one upstream, one through a side, one downstream (cleared rubble,
+  // not lost). The warning counts the two lost by face and names each one as it left; a second
+  // call with nothing new says nothing.
+  const dem::Material ice{"ice", 1.0e8, 0.3, 900.0};
+  dem::ParticleStore  p;
+  const double        speed = 2.0, radius = 0.005; // [m/s], [m]
+  p.add(dem::Vec3(-0.05, 0.0, 0.0), radius, ice.density, 0, dem::Vec3(-speed, 0.0, 0.0));
+  p.add(dem::Vec3(0.0, 0.05, 0.0), radius, ice.density, 0, dem::Vec3(0.0, speed, 0.0));
+  p.add(dem::Vec3(0.05, 0.0, 0.0), radius, ice.density, 0, dem::Vec3(speed, 0.0, 0.0));
+  dem::SystemParameters parameters;
+  parameters.gravity   = dem::Vec3::Zero();
+  parameters.time_step = 1.0e-5;
+  parameters.domain    = dem::DomainBox{dem::Vec3(-0.1, -0.1, -0.1), dem::Vec3(0.1, 0.1, 0.1)};
+  dem::System system(std::move(p), dem::MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
+  system.initialize();
+  cases::DroppedParticles reported;
+  EXPECT_EQ(cases::lost_particles_warning(system, reported), "");
+  while (system.particles().size() > 0)
+    system.step();
+  const std::string warning = cases::lost_particles_warning(system, reported);
+  EXPECT_NE(warning.find("2 particles lost"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("(upstream 1, through the sides 1, above 0)"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("the last through the upstream face: particle 0 at"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("moving (-2, 0, 0) m/s"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("the last through a side: particle 1 at"), std::string::npos) << warning;
+  EXPECT_EQ(warning.find("the top"), std::string::npos) << warning;
+  EXPECT_EQ(cases::dropped_particles(system).cleared_downstream, 1u);
+  EXPECT_EQ(cases::lost_particles_warning(system, reported), "");
+}

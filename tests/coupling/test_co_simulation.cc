@@ -220,28 +220,24 @@ TEST(CoSimulation, SteelConeExchangingEveryStepKeepsItsInterfaceWorkAtAnyScale)
 TEST(CouplingStability, StaggeredContactGrowsOnlyWhereAPartitionedSchemeIsKnownToFail)
 {
   constexpr double contact_time = 1.0, step = 0.01 * contact_time, zeta_ice = 0.59; // e = 0.1
-  // The modal model holds a window's load over the next; Newmark ramps it from the last one's.
-  for (const bool ramped : {false, true})
-    {
-      // A structure a million times the sphere is a rigid wall: nothing grows.
-      EXPECT_LT(coupling::staggered_contact_growth(1e6, 0.0, contact_time, step, 1, ramped), 1e-5);
-      // An undamped contact gains the energy the lag adds, in proportion to the structure's motion,
-      // 1 / mu, at a short window ...
-      const double heavy = coupling::staggered_contact_growth(100.0, 0.0, contact_time, step, 1, ramped);
-      const double light = coupling::staggered_contact_growth(10.0, 0.0, contact_time, step, 1, ramped);
-      EXPECT_GT(heavy, 0.0);
-      EXPECT_NEAR(light / heavy, 10.0, 0.5);
-      // ... and more over a longer one.
-      EXPECT_GT(coupling::staggered_contact_growth(10.0, 0.0, contact_time, step, 10, ramped), 5.0 * light);
-      // The ice's damped contact does not grow on a structure as heavy as the ice in contact, at
-      // any window from one step to twice the contact time ...
-      for (const unsigned int n : {1u, 2u, 5u, 10u, 20u, 50u, 100u, 200u})
-        EXPECT_LT(coupling::staggered_contact_growth(1.0, zeta_ice, contact_time, step, n, ramped), 1e-4) << n;
-      // ... and more than doubles per contact on one a hundred times lighter, at every window: the
-      // added-mass instability, which no shorter window cures.
-      for (const unsigned int n : {1u, 2u, 5u, 10u})
-        EXPECT_GT(coupling::staggered_contact_growth(0.01, zeta_ice, contact_time, step, n, ramped), 1.0) << n;
-    }
+  // A structure a million times the sphere is a rigid wall: nothing grows.
+  EXPECT_LT(coupling::staggered_contact_growth(1e6, 0.0, contact_time, step, 1), 1e-5);
+  // An undamped contact gains the energy the lag adds, in proportion to the structure's motion,
+  // 1 / mu, at a short window ...
+  const double heavy = coupling::staggered_contact_growth(100.0, 0.0, contact_time, step, 1);
+  const double light = coupling::staggered_contact_growth(10.0, 0.0, contact_time, step, 1);
+  EXPECT_GT(heavy, 0.0);
+  EXPECT_NEAR(light / heavy, 10.0, 0.5);
+  // ... and more over a longer one.
+  EXPECT_GT(coupling::staggered_contact_growth(10.0, 0.0, contact_time, step, 10), 5.0 * light);
+  // The ice's damped contact does not grow on a structure as heavy as the ice in contact, at
+  // any window from one step to twice the contact time ...
+  for (const unsigned int n : {1u, 2u, 5u, 10u, 20u, 50u, 100u, 200u})
+    EXPECT_LT(coupling::staggered_contact_growth(1.0, zeta_ice, contact_time, step, n), 1e-4) << n;
+  // ... and more than doubles per contact on one a hundred times lighter, at every window: the
+  // added-mass instability, which no shorter window cures.
+  for (const unsigned int n : {1u, 2u, 5u, 10u})
+    EXPECT_GT(coupling::staggered_contact_growth(0.01, zeta_ice, contact_time, step, n), 1.0) << n;
 }
 
 namespace
@@ -344,13 +340,13 @@ TEST(AitkenRelaxation, ConvergesWherePlainSubstitutionDiverges)
 
 TEST(ImplicitExchange, LightConeBeyondTheExplicitBoundKeepsItsEnergyAndConvergesWithTheWindow)
 {
-  // The cone of density 300, whose apparent mass at the contact is a twentieth of the sphere's,
-  // is refused at every explicit window (the added-mass instability).
+  // The cone of density 150, whose apparent mass at the contact is 0.027 of the sphere's, is
+  // refused at every explicit window (the added-mass instability).
   // Iterated, every window converges in a few iterations; the sphere's losses are the
   // structure's gains, seen from both sides; the undamped structure keeps them; and the rebound
   // converges to the every-step one as the window shortens.
   structure::StructureParameters p = soft_cone(structure::StructureMode::elastic, 1.0e9);
-  p.material.density = 300.0;
+  p.material.density = 150.0;
   EXPECT_NE(refusal(p, 1).find("added-mass"), std::string::npos);
   for (const unsigned int n : {2u, 4u, 8u})
     EXPECT_NE(refusal(p, n).find("beyond the explicit exchange's stability bound"), std::string::npos) << n;

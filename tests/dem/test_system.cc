@@ -318,7 +318,18 @@ TEST(System, ParticlesLeavingTheDomainAreCountedByTheFaceTheyCross)
   EXPECT_EQ(system.particles().size(), 1u);
   EXPECT_EQ(system.n_dropped_particles(), n_box_faces);
   for (std::size_t face = 0; face < n_box_faces; ++face)
-    EXPECT_EQ(system.n_dropped_through(BoxFace(face)), 1u) << "face " << face;
+    {
+      EXPECT_EQ(system.n_dropped_through(BoxFace(face)), 1u) << "face " << face;
+      // Each as it left: its id, its velocity, and past the face it left through.
+      const std::optional<DroppedParticle> &last = system.last_dropped_through(BoxFace(face));
+      ASSERT_TRUE(last.has_value()) << "face " << face;
+      EXPECT_EQ(last->id, face);
+      EXPECT_NEAR(std::abs(last->velocity[face / 2]), speed, 1e-12) << "face " << face;
+      const double beyond = face % 2 == 0 ? parameters.domain->lower[face / 2] - last->position[face / 2]
+                                          : last->position[face / 2] - parameters.domain->upper[face / 2];
+      EXPECT_GT(beyond, 0.0) << "face " << face;
+      EXPECT_GT(last->time, 0.0);
+    }
   EXPECT_EQ(parameters.domain->face_left(Vec3(0.15, 0.0, 0.36)), BoxFace::upper_z); // 0.06 beyond it, 0.05 beyond +x
   EXPECT_EQ(parameters.domain->face_left(Vec3(-0.25, 0.21, 0.0)), BoxFace::lower_x);
 }

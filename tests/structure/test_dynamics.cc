@@ -18,6 +18,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <vector>
 
 using namespace floe::structure;
 using namespace dealii;
@@ -98,6 +99,53 @@ TEST(Newmark, UndampedAverageAccelerationKeepsTheEnergy)
   for (int step = 0; step < 200; ++step)
     hht.advance(zero);
   EXPECT_LT(total_energy(hht), 0.999 * energy); // the high frequencies are damped out
+}
+
+// A load held over each step and changed at every one (the exchange's window-mean loads): the
+// undamped average acceleration's energy grows by exactly the loads' work f_n+1 . (u_n+1 - u_n),
+// the DEM side's work on a surface moving linearly across the window; HHT's step, which carries
+// the acceleration and makes it jump with the load, tends to the same motion as alpha -> 0.
+TEST(Newmark, ALoadHeldOverEachStepDoesTheWorkOfItsStepAndHHTTendsToIt)
+{
+  const test_shapes::Tube tube;
+  ClampedTube clamped(tube, 12, 8);
+  const Modes  modes  = compute_modes(*clamped.model, 1);
+  const double period = 2.0 * M_PI / modes.omega[0], dt = period / 40;
+  FeVector     f = clamped.model->make_vector(), du = clamped.model->make_vector();
+  NewmarkIntegrator              newmark(*clamped.model, dt, 0.0, 0.0, 0.0);
+  std::vector<NewmarkIntegrator> hht;
+  for (const double alpha : {1e-5, 1e-6})
+    hht.emplace_back(*clamped.model, dt, alpha, 0.0, 0.0);
+  double work = 0.0;
+  for (int step = 0; step < 120; ++step)
+    {
+      // A load on every DoF that swings and changes size, one value per step.
+      for (unsigned int i = 0; i < f.size(); ++i)
+        f(i) = 1e-2 * std::sin(0.37 * i + 0.9 * step) * (1.0 + (step % 7));
+      clamped.model->constraints().set_zero(f);
+      du = newmark.displacement();
+      newmark.advance(f);
+      for (NewmarkIntegrator &h : hht)
+        h.advance(f);
+      du.sadd(-1.0, 1.0, newmark.displacement());
+      work += f * du;
+    }
+  EXPECT_NEAR(newmark.external_work(), work, 1e-12 * std::abs(work));
+  EXPECT_NEAR(total_energy(newmark), work, 1e-9 * std::abs(work));
+  // HHT's motion and energy differ from the average acceleration's in proportion to alpha.
+  std::vector<double> apart, lost;
+  for (const NewmarkIntegrator &h : hht)
+    {
+      FeVector difference = h.displacement();
+      difference -= newmark.displacement();
+      apart.push_back(difference.l2_norm() / newmark.displacement().l2_norm());
+      lost.push_back(1.0 - total_energy(h) / work);
+      std::printf("HHT: motion apart %.3g, energy short of the work by %.3g\n", apart.back(), lost.back());
+    }
+  EXPECT_LT(apart[0], 1e-3);
+  EXPECT_NEAR(apart[0] / apart[1], 10.0, 2.0);
+  EXPECT_GT(lost[1], 0.0);
+  EXPECT_NEAR(lost[0] / lost[1], 10.0, 2.0);
 }
 
 // The integrator's fused product over the upper triangle is the two matrices' own products:
