@@ -14,6 +14,14 @@ namespace floe::dem
     /// A batch is due when the drift is within this fraction of the period of its multiple: the
     /// drift v t accumulates rounding over millions of steps.
     constexpr double due_tolerance = 1.0e-9;
+
+    /// Whether the last step of @p system broke a bond (the broken bonds carry their step's time).
+    bool
+    bond_broke_in_last_step(const System &system)
+    {
+      const std::vector<BrokenBond> &broken = system.broken_bonds();
+      return !broken.empty() && broken.back().time > system.time() - 0.5 * system.time_step();
+    }
   } // namespace
 
   void
@@ -58,7 +66,11 @@ namespace floe::dem
     const std::size_t       due   = std::floor(drift / (p.period * (1.0 - due_tolerance)));
     std::size_t             k     = n_fed(system);
     if (due <= k)
-      return;
+      {
+        if (bond_broke_in_last_step(system))
+          release_pusher(system);
+        return;
+      }
     for (; k < due; ++k)
       {
         ParticleStore batch = p.batch;

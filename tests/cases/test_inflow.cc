@@ -299,6 +299,42 @@ TEST(Inflow, ARowWhoseBackHasBrokenOffIsNeitherContinuedNorBondedAcrossTheGap)
     }
 }
 
+TEST(Inflow, APusherParticleGoesFreeAtTheStepItsLastBondBreaksNotAtTheNextFeed)
+{
+  // The back particle of the last test sinks: its bonds break over a few steps, long before
+  // the first feed (a fifth of a period's drift away), and it goes free then. Driven on along the
+  // drift with no bond it would plough through its neighbours until that feed.
+  cases::IceParameters ice = windowed_ice(0.4);
+  ice.pusher_motion        = dem::Motion::pushed;
+  ice.bonds.tensile_strength = ice.bonds.shear_strength = 1.0e5; // broken over several steps
+  dem::System       system = ice_system(ice);
+  const dem::Inflow inflow = inflow_of(ice);
+  const std::uint32_t sinking = inflow.parameters().back_ids[0];
+  system.particles().velocity[system.slot_of(sinking)].z() = -1.0; // [m/s]
+  std::size_t steps_bonded = 0;
+  while (system.time() < 0.2 * inflow.parameters().period / ice.drift_speed)
+    {
+      const std::size_t broken = system.broken_bonds().size();
+      system.step();
+      inflow.feed(system);
+      const dem::ParticleStore &p    = system.particles();
+      const std::uint32_t       slot = system.slot_of(sinking);
+      bool                      bonded = false;
+      for (std::size_t b = 0; b < system.bonds().size(); ++b)
+        bonded |= system.bonds().state[b] == dem::BondState::intact &&
+                  (system.bonds().first[b] == slot || system.bonds().second[b] == slot);
+      steps_bonded += bonded;
+      // Driven while any bond holds it, free from the step that broke its last.
+      EXPECT_EQ(p.motion[slot] == dem::Motion::free, !bonded) << "t = " << system.time();
+      if (!bonded && system.broken_bonds().size() > broken)
+        break;
+    }
+  EXPECT_EQ(inflow.n_fed(system), 0u);
+  EXPECT_EQ(system.particles().motion[system.slot_of(sinking)], dem::Motion::free);
+  std::printf("bonded for %zu steps\n", steps_bonded);
+  EXPECT_GT(steps_bonded, 1u);
+}
+
 TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
 {
   const double window = 0.4, d = 0.05;
