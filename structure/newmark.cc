@@ -159,18 +159,24 @@ namespace floe::structure
     y_mass_.equ(c0 + c3 * mass_damping_, u_);
     y_mass_.add(c1, v_);
     y_stiffness_.equ(c3 * stiffness_damping_ - 1.0, u_);
+    const FeVector &du = solve_step(f, 2.0);
+    v_.sadd(-1.0, 2.0 / dt_, du);
+    u_.swap(u_next_);
+    f_ = f;
+  }
+
+  const FeVector &
+  NewmarkIntegrator::solve_step(const FeVector &f, const double load_factor)
+  {
     mass_and_stiffness_.vmult(rhs_, y_mass_, y_stiffness_);
-    rhs_.add(2.0, f);
+    rhs_.add(load_factor, f);
     model_.constraints().set_zero(rhs_);
     solver_->solve(u_next_, rhs_);
-
     FeVector &du = y_mass_;
     du.equ(1.0, u_next_);
     du.add(-1.0, u_);
     external_work_ += f * du;
-    v_.sadd(-1.0, 2.0 / dt_, du);
-    u_.swap(u_next_);
-    f_ = f;
+    return du;
   }
 
   void
@@ -191,17 +197,9 @@ namespace floe::structure
     y_mass_.add(mass_damping_, w);
     y_stiffness_.equ(stiffness_damping_, w);
     y_stiffness_.add(-alpha_, u_);
-
-    mass_and_stiffness_.vmult(rhs_, y_mass_, y_stiffness_);
-    rhs_.add(1.0, f_);
-    model_.constraints().set_zero(rhs_);
-    solver_->solve(u_next_, rhs_);
+    const FeVector &du = solve_step(f, 1.0);
 
     // a_n+1 = c0 (u_n+1 - u_n) - c1 v_n - c2 a_n; v_n+1 = v_n + dt ((1 - gamma) a_n + gamma a_n+1).
-    FeVector &du = y_mass_;
-    du.equ(1.0, u_next_);
-    du.add(-1.0, u_);
-    external_work_ += f_ * du;
     FeVector &a_next = y_stiffness_;
     a_next.equ(c0, du);
     a_next.add(-c1, v_, -c2, a_);

@@ -78,6 +78,9 @@ namespace floe::structure
     void average_acceleration_step(const FeVector &f);
     /// alpha > 0: HHT's step from the acceleration, which jumps with the load (hold_load()).
     void hht_step(const FeVector &f);
+    /// u_n+1 = K_eff^-1 (M y_M + K y_K + @p load_factor f), and the loads' work f . du; returns
+    /// du = u_n+1 - u_n (held in y_M).
+    const FeVector &solve_step(const FeVector &f, double load_factor);
     /// f_n := @p f, and the acceleration with it: a_n += M^-1 (f - f_n).
     void hold_load(const FeVector &f);
 
