@@ -15,12 +15,21 @@ namespace floe::dem
     /// drift v t accumulates rounding over millions of steps.
     constexpr double due_tolerance = 1.0e-9;
 
-    /// Whether the last step of @p system broke a bond (the broken bonds carry their step's time).
+    /// Whether the last step of @p system broke a bond of a driven particle (the broken bonds carry
+    /// their step's time): only then can a pusher particle have lost its last bond.
     bool
-    bond_broke_in_last_step(const System &system)
+    driven_bond_broke_in_last_step(const System &system)
     {
       const std::vector<BrokenBond> &broken = system.broken_bonds();
-      return !broken.empty() && broken.back().time > system.time() - 0.5 * system.time_step();
+      const ParticleStore           &p      = system.particles();
+      const auto driven = [&](const std::uint32_t id) {
+        const std::uint32_t slot = system.slot_of(id);
+        return slot != invalid_slot && p.motion[slot] != Motion::free;
+      };
+      for (auto b = broken.rbegin(); b != broken.rend() && b->time > system.time() - 0.5 * system.time_step(); ++b)
+        if (driven(b->particle_id_a) || driven(b->particle_id_b))
+          return true;
+      return false;
     }
   } // namespace
 
@@ -67,7 +76,7 @@ namespace floe::dem
     std::size_t             k     = n_fed(system);
     if (due <= k)
       {
-        if (bond_broke_in_last_step(system))
+        if (driven_bond_broke_in_last_step(system))
           release_pusher(system);
         return;
       }

@@ -57,7 +57,7 @@ namespace floe::dem
 
     /// Adds every batch the drift of @p system's time calls for (one, every p / v), and frees
     /// the pusher particles past the release line and those with no bond left (also after a
-    /// step in which a bond broke). Call after every step.
+    /// step that broke a pusher particle's bond). Call after every step.
     void feed(System &system) const;
 
     /// The number of batches @p system holds (fed so far).

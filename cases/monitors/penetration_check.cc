@@ -39,12 +39,6 @@ namespace floe::cases
   {
     const double              moved = surface_displacement();
     const dem::ParticleStore &p     = simulation_.system->particles();
-    // How far a particle can have come since the last check: the fastest particle's speed now
-    // (one slowed by the wall was faster) over the time since then (a step at least).
-    double fastest = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      fastest = std::max(fastest, p.velocity[i].norm());
-    const double travel = fastest * std::max(interval_, simulation_.system->time_step());
     for (std::size_t i = 0; i < p.size(); ++i)
       {
         const dem::Vec3 &x = p.position[i];
@@ -54,6 +48,12 @@ namespace floe::cases
         const double inside = cone_.radius_at(x.z()) - from_axis; // the centre's depth [m]
         if (inside <= p.radius[i] + moved)
           continue;
+        // How far a particle can have come since the last check: the fastest particle's speed now
+        // (one slowed by the wall was faster) over the time since then (a step at least).
+        double fastest = 0.0;
+        for (std::size_t j = 0; j < p.size(); ++j)
+          fastest = std::max(fastest, p.velocity[j].norm());
+        const double travel = fastest * std::max(interval_, simulation_.system->time_step());
         // Through the wall since the last check, it can be at most that travel inside (beyond
         // its radius and the surface's motion); deeper, it most likely came round an open edge.
         const std::string advice =
