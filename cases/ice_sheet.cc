@@ -169,7 +169,7 @@ namespace floe::cases
         particles.velocity[i] = start_velocity;
         if (particles.position[i].x() < back + ice.pusher_depth ||
             std::abs(particles.position[i].y()) > held_half_width(ice))
-          particles.motion[i] = ice.pusher_motion;
+          particles.drive(i, ice.pusher_motion);
       }
     return particles;
   }

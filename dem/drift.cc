@@ -82,8 +82,9 @@ namespace floe::dem
       t >= schedule_.ramp_time ? schedule_.speed : (schedule_.drift_at(t + dt) - schedule_.drift_at(t)) / dt;
     ParticleStore &particles = system.particles();
     for (std::size_t i = 0; i < particles.size(); ++i)
-      if (particles.motion[i] != Motion::free)
+      if (particles.motion[i] == Motion::prescribed || particles.motion[i] == Motion::pushed)
         particles.velocity[i].x() = speed;
+    system.set_plate_speed(speed);
     if (water_following_)
       {
         WaterParameters water  = *water_following_;

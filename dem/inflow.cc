@@ -88,6 +88,8 @@ namespace floe::dem
         for (Vec3 &v : batch.velocity)
           v = Vec3(p.drift.speed_at(system.time()), 0.0, 0.0);
         continue_rows(system, k, batch);
+        for (std::size_t j = 0; j < batch.size(); ++j)
+          batch.drive(j, batch.motion[j]); // a plate's face where its particle goes in
         std::vector<BondedPair> pairs;
         pairs.reserve(p.batch_bonds.size());
         for (const auto &[a, b] : p.batch_bonds)
@@ -115,7 +117,7 @@ namespace floe::dem
     const std::uint32_t  n         = batch.size();
     for (std::uint32_t j = 0; j < n; ++j)
       {
-        if (batch.motion[j] != Motion::pushed)
+        if (batch.motion[j] != Motion::pushed && batch.motion[j] != Motion::plate)
           continue;
         const std::uint32_t back  = system.slot_of(id_of(system, k, n + j));
         const std::uint32_t ahead = system.slot_of(k == 0 ? parameters_.next_to_back_ids[j]

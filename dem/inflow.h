@@ -7,8 +7,9 @@
 // pairs to the (k - 1)-th copy (the first to the sheet's back particles) whatever the sheet's
 // strain, as the sheet's own bonds were formed. A clamped (prescribed) row's copy goes to the
 // lattice's place, the drift so far less k p; a pushed row (a floating pusher heaves, sways and
-// pitches with the sheet) continues where the row is now: past its back particle by the row's
-// last spacing, moving with it, instead of overlapping it. The batch's particles are driven
+// pitches with the sheet) or a row behind a plate continues where the row is now: past its back
+// particle by the row's last spacing, moving with it, instead of overlapping it (the plate's face
+// of each of its particles then lies where the particle goes in). The batch's particles are driven
 // (the pusher strip, prescribed or pushed); at each feed the driven particles that have crossed
 // the release line become free, so that the pusher strip stays at the boundary instead of
 // drifting with the sheet; and those that have lost every bond (broken off, rubble) become free

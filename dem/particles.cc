@@ -23,9 +23,18 @@ namespace floe::dem
     inverse_inertia.push_back(1.0 / (0.4 * m * r * r));
     material.push_back(mat);
     motion.push_back(Motion::free);
+    plate_x.push_back(0.0);
     id.push_back(next_id_++);
     n_broken_bonds.push_back(0);
     return size() - 1;
+  }
+
+  void
+  ParticleStore::drive(const std::size_t i, const Motion m)
+  {
+    motion[i] = m;
+    if (m == Motion::plate)
+      plate_x[i] = position[i].x();
   }
 
   void
@@ -41,6 +50,7 @@ namespace floe::dem
     extend(inverse_inertia, other.inverse_inertia);
     extend(material, other.material);
     extend(motion, other.motion);
+    extend(plate_x, other.plate_x);
     force.resize(size(), Vec3::Zero());
     torque.resize(size(), Vec3::Zero());
     n_broken_bonds.resize(size(), 0);
@@ -62,6 +72,7 @@ namespace floe::dem
     permute(inverse_inertia, new_to_old);
     permute(material, new_to_old);
     permute(motion, new_to_old);
+    permute(plate_x, new_to_old);
     permute(id, new_to_old);
     permute(n_broken_bonds, new_to_old);
   }
@@ -80,6 +91,7 @@ namespace floe::dem
     archive(inverse_inertia);
     archive(material);
     archive(motion);
+    archive(plate_x);
     archive(id);
     archive(n_broken_bonds);
     archive(next_id_);
@@ -91,7 +103,7 @@ namespace floe::dem
     return (position.capacity() + velocity.capacity() + angular_velocity.capacity() +
             force.capacity() + torque.capacity()) * sizeof(Vec3) +
            (radius.capacity() + mass.capacity() + inverse_mass.capacity() +
-            inverse_inertia.capacity()) * sizeof(double) +
+            inverse_inertia.capacity() + plate_x.capacity()) * sizeof(double) +
            material.capacity() + motion.capacity() + id.capacity() * sizeof(std::uint32_t) +
            n_broken_bonds.capacity() * sizeof(std::uint16_t);
   }

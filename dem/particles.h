@@ -14,13 +14,18 @@ namespace floe::dem
   class StateArchive;
 
   /// How a particle moves: by Newton's laws, with a prescribed velocity (a clamped pusher row),
-  /// or with its velocity along x prescribed and the rest (heave, sway, spin) by Newton's laws
-  /// (a floating pusher row: it drives the drift without holding the sheet's bending).
+  /// with its velocity along x prescribed and the rest (heave, sway, spin) by Newton's laws
+  /// (a floating pusher row: it drives the drift without holding the sheet's bending), or by
+  /// Newton's laws behind a plate: its centre may not fall behind its plate's face
+  /// (ParticleStore::plate_x), which moves along +x with the drift, and it is free ahead of it (a
+  /// pusher plate's row: it pushes the sheet and never pulls it, so it does not hold the sheet's
+  /// back square, as the study's plate does not).
   enum class Motion : std::int8_t
   {
     free       = 0,
     prescribed = 1,
     pushed     = 2,
+    plate      = 3,
   };
 
   /// Marks a slot that no longer exists in a remapping (a dropped particle).
@@ -37,6 +42,10 @@ namespace floe::dem
     /// Appends copies of @p other's particles (position, velocity, spin, radius, mass, material,
     /// motion; no force yet, no broken bonds), each with a new permanent id of this store.
     void append(const ParticleStore &other);
+
+    /// Drives particle @p i by @p motion; behind a plate (Motion::plate), the plate's face is at
+    /// the particle's centre now.
+    void drive(std::size_t i, Motion motion);
 
     /// The permanent id the next particle added will get.
     std::uint32_t next_id() const { return next_id_; }
@@ -66,7 +75,10 @@ namespace floe::dem
     std::vector<double> inverse_inertia; ///< 1/I = 1 / (2/5 m R^2) [1/(kg m^2)]
 
     std::vector<std::uint8_t>  material;       ///< index into the MaterialTable
-    std::vector<Motion>        motion;         ///< free or prescribed
+    std::vector<Motion>        motion;         ///< free, prescribed, pushed or behind a plate
+    /// For a particle behind a plate (Motion::plate), the x [m] its centre may not go behind: the
+    /// plate's face, moving with the drift; set where the particle is by put_behind_plate().
+    std::vector<double>        plate_x;
     std::vector<std::uint32_t> id;             ///< permanent particle number
     std::vector<std::uint16_t> n_broken_bonds; ///< bonds of this particle that broke
 

@@ -15,9 +15,10 @@ namespace floe::dem
 {
   namespace
   {
-    /// v += dt/2 a and w += dt/2 alpha of particle @p i as its motion allows.
+    /// v += dt/2 a and w += dt/2 alpha of particle @p i as its motion allows; one on its plate's
+    /// face is not slowed below the plate's speed @p plate_speed [m/s].
     inline void
-    half_kick(ParticleStore &p, const std::int64_t i, const double half_dt)
+    half_kick(ParticleStore &p, const std::int64_t i, const double half_dt, const double plate_speed)
     {
       if (p.motion[i] == Motion::prescribed)
         return;
@@ -26,6 +27,22 @@ namespace floe::dem
       p.angular_velocity[i] += (half_dt * p.inverse_inertia[i]) * p.torque[i];
       if (p.motion[i] == Motion::pushed)
         p.velocity[i].x() = pushed_speed;
+      else if (p.motion[i] == Motion::plate && p.position[i].x() <= p.plate_x[i])
+        p.velocity[i].x() = std::max(p.velocity[i].x(), plate_speed);
+    }
+
+    /// Moves particle @p i's plate on by @p dt [s] at @p plate_speed [m/s]; a centre that got
+    /// behind the plate's face is put back on it, with the plate's speed if it was slower (the
+    /// plate pushes it, a contact that does not bounce); one ahead of it is left as it is.
+    inline void
+    stay_ahead_of_plate(ParticleStore &p, const std::int64_t i, const double dt, const double plate_speed)
+    {
+      p.plate_x[i] += dt * plate_speed;
+      if (p.position[i].x() < p.plate_x[i])
+        {
+          p.position[i].x() = p.plate_x[i];
+          p.velocity[i].x() = std::max(p.velocity[i].x(), plate_speed);
+        }
     }
 
     /// The kind of a wall, for the scene check of a checkpoint.
@@ -228,7 +245,8 @@ namespace floe::dem
   }
 
   // Velocity Verlet, first half (physics.md section 1): v += dt/2 a, w += dt/2 alpha, x += dt v.
-  // Prescribed particles keep their velocity, pushed ones its x component. The same pass measures the largest displacement
+  // Prescribed particles keep their velocity, pushed ones its x component; a particle behind a
+  // plate is kept from falling behind the plate's face. The same pass measures the largest displacement
   // since the last rebuild and catches a state that is no longer finite.
   void
   System::kick_and_drift()
@@ -242,8 +260,10 @@ namespace floe::dem
   if (n >= min_particles_for_threads)
     for (std::int64_t i = 0; i < n; ++i)
       {
-        half_kick(p, i, half_dt);
+        half_kick(p, i, half_dt, plate_speed_);
         p.position[i] += dt_ * p.velocity[i];
+        if (p.motion[i] == Motion::plate)
+          stay_ahead_of_plate(p, i, dt_, plate_speed_);
         const double squared = (p.position[i] - position_at_build_[i]).squaredNorm();
         n_non_finite += !std::isfinite(squared);
         max_squared = std::max(max_squared, squared);
@@ -296,7 +316,7 @@ namespace floe::dem
     const std::int64_t n = p.size();
 #pragma omp parallel for schedule(static) if (n >= min_particles_for_threads)
     for (std::int64_t i = 0; i < n; ++i)
-      half_kick(p, i, half_dt);
+      half_kick(p, i, half_dt, plate_speed_);
   }
 
   std::size_t
@@ -564,6 +584,7 @@ namespace floe::dem
       archive(n_added_);
       archive(n_bonds_added_);
       archive(n_bonds_refused_);
+      archive(plate_speed_);
     });
     archive.section("particles", [&] {
       particles_.archive_state(archive);

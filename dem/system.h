@@ -111,6 +111,10 @@ namespace floe::dem
     void add_bonds(const ParallelBondParameters &parameters);
     void add_wall(Wall wall);
     void set_water(const WaterParameters &water);
+    /// The speed [m/s] along +x of the plates behind the particles driven by a plate
+    /// (Motion::plate); 0 until set.
+    void   set_plate_speed(double speed) { plate_speed_ = speed; }
+    double plate_speed() const { return plate_speed_; }
 
     /// A constant point load [N] on the particle with permanent id @p particle_id (until the
     /// particle is dropped); loads on the same particle add up.
@@ -225,6 +229,7 @@ namespace floe::dem
     double        skin_ = 0.0;
     double        time_ = 0.0;
     double        max_displacement_squared_ = 0.0;
+    double        plate_speed_ = 0.0;
     std::uint64_t n_steps_   = 0;
     std::uint64_t n_particle_steps_ = 0;
     std::array<std::size_t, n_box_faces> n_dropped_{}; ///< by BoxFace

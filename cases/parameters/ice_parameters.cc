@@ -36,10 +36,12 @@ namespace floe::cases
                       "the clearance at t = 0 between the sheet's nearest sphere and the cone's surface [m]");
     prm.declare_entry("pusher depth", default_text(d.pusher_depth), Double(0),
                       "back strip driven at the drift speed [m]");
-    prm.declare_entry("pusher", "clamped", dealii::Patterns::Selection("clamped|floating"),
+    prm.declare_entry("pusher", "clamped", dealii::Patterns::Selection("clamped|floating|plate"),
                       "how the pusher strip (and driven side strips) move: clamped, every component of the "
                       "velocity prescribed (the study's); floating, only the drift along x, heave, sway and spin "
-                      "free, as the field's ice is held");
+                      "free, as the field's ice is held; plate, each particle pushed along x by a plate moving "
+                      "with the drift, which pushes and never pulls (free ahead of it; heave, sway and spin free), "
+                      "so that the strip does not hold the sheet's back square");
     prm.declare_entry("window length", default_text(d.window_length), Double(0),
                       "0: no inflow, the sheet is `length` long; > 0: the sheet is this long (`length` is not used) and "
                       "an inflow boundary feeds it at its back so that it stays this long, and rubble past the cone is "
@@ -72,7 +74,8 @@ namespace floe::cases
     drift_ramp_time = prm.get_double("drift ramp time");
     initial_gap  = prm.get_double("initial gap");
     pusher_depth = prm.get_double("pusher depth");
-    pusher_motion = prm.get("pusher") == "floating" ? dem::Motion::pushed : dem::Motion::prescribed;
+    const std::string pusher = prm.get("pusher");
+    pusher_motion = pusher == "floating" ? dem::Motion::pushed : pusher == "plate" ? dem::Motion::plate : dem::Motion::prescribed;
     window_length = prm.get_double("window length");
     rubble_clearance = prm.get_double("rubble clearance");
     const std::string sides = prm.get("side boundary");

@@ -47,7 +47,8 @@ namespace floe::cases
     double       initial_gap  = 0.0;   ///< the nearest sphere's surface to the cone's surface at t = 0 [m]
     double       pusher_depth = 0.025; ///< the back strip driven at the drift speed [m]
     /// How the pusher strip and driven side strips are driven: clamped (prescribed in every
-    /// component, the study's) or floating (only the drift, along x; heave, sway and spin free).
+    /// component, the study's), floating (only the drift, along x; heave, sway and spin free) or
+    /// behind a plate (pushed along x, never pulled).
     dem::Motion  pusher_motion = dem::Motion::prescribed;
     /// The length of sheet kept in the domain by an inflow boundary at its back [m]; 0: no
     /// inflow, the sheet is `length` long and its back drifts with it.

@@ -206,35 +206,52 @@ INSTANTIATE_TEST_SUITE_P(Rows, InflowOfEitherLattice,
                            return info.param == cases::LatticeRows::across_drift ? "AcrossTheDrift" : "AlongTheDrift";
                          });
 
-TEST(Inflow, AFloatingPusherIsFedWhereItsRowsAreNow)
+TEST(Inflow, AFloatingPusherOrAPlatesRowsAreFedWhereTheyAreNow)
 {
   // A floating pusher drives the drift only: a sheet swaying and heaving as one (no force acts)
   // keeps doing so, and every row fed continues it. It is the fresh sheet of the full length,
   // moved by the drift, the sway and the heave, particle for particle and bond for bond, and
   // everything moves as one. Fed at the lattice's place instead, a row would lag the sheet by
-  // the heave and sway of a row's period (2.5 mm and 1 mm) and overlap it.
+  // the heave and sway of a row's period (2.5 mm and 1 mm) and overlap it. A pusher plate's rows
+  // are fed so too, each particle on its plate's face, which moves on with the drift.
   const double window = 0.4, d = 0.05;
   const int    rows   = 10;
   const Vec3   velocity(1.0, 0.02, 0.05); // the drift, a sway and a heave [m/s]
-  cases::IceParameters ice = windowed_ice(window);
-  ice.pusher_motion        = dem::Motion::pushed;
-  dem::System       fed    = ice_system(ice);
-  const dem::Inflow inflow = inflow_of(ice);
-  for (Vec3 &v : fed.particles().velocity)
-    v = velocity;
-  run_to(fed, inflow, rows * d / ice.drift_speed + 0.5 * fed.time_step());
-  ASSERT_EQ(inflow.n_fed(fed), rows);
+  for (const dem::Motion pusher : {dem::Motion::pushed, dem::Motion::plate})
+    {
+      SCOPED_TRACE(pusher == dem::Motion::plate ? "plate" : "floating");
+      cases::IceParameters ice = windowed_ice(window);
+      ice.pusher_motion        = pusher;
+      dem::System       fed    = ice_system(ice);
+      const dem::Inflow inflow = inflow_of(ice);
+      for (Vec3 &v : fed.particles().velocity)
+        v = velocity;
+      fed.set_plate_speed(velocity.x());
+      run_to(fed, inflow, rows * d / ice.drift_speed + 0.5 * fed.time_step());
+      ASSERT_EQ(inflow.n_fed(fed), rows);
 
-  cases::IceParameters full = ice;
-  full.window_length        = window + rows * d;
-  dem::System fresh         = ice_system(full, HUGE_VAL, fed.time_step());
-  const Vec3  moved         = velocity * fed.time();
-  EXPECT_EQ(particle_keys(fed, Vec3::Zero()), particle_keys(fresh, moved));
-  EXPECT_EQ(bond_keys(fed, Vec3::Zero()), bond_keys(fresh, moved));
-  double worst = 0.0;
-  for (const Vec3 &v : fed.particles().velocity)
-    worst = std::max(worst, (v - velocity).norm());
-  EXPECT_LT(worst, 1e-9);
+      cases::IceParameters full = ice;
+      full.window_length        = window + rows * d;
+      dem::System fresh         = ice_system(full, HUGE_VAL, fed.time_step());
+      const Vec3  moved         = velocity * fed.time();
+      EXPECT_EQ(particle_keys(fed, Vec3::Zero()), particle_keys(fresh, moved));
+      EXPECT_EQ(bond_keys(fed, Vec3::Zero()), bond_keys(fresh, moved));
+      const dem::ParticleStore &p = fed.particles();
+      double worst = 0.0, off_plate = 0.0;
+      std::size_t n_on_plates = 0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        {
+          worst = std::max(worst, (p.velocity[i] - velocity).norm());
+          if (p.motion[i] == dem::Motion::plate)
+            {
+              ++n_on_plates;
+              off_plate = std::max(off_plate, std::abs(p.position[i].x() - p.plate_x[i]));
+            }
+        }
+      EXPECT_LT(worst, 1e-9);
+      EXPECT_LT(off_plate, 1e-12);
+      EXPECT_EQ(n_on_plates > 0, pusher == dem::Motion::plate);
+    }
 }
 
 TEST(Inflow, EveryRowIsBondedToAStrainedSheet)

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 
 using namespace floe::dem;
@@ -264,6 +265,82 @@ TEST(System, APrescribedParticleKeepsItsVelocityAPushedOneOnlyItsDrift)
   EXPECT_NEAR(velocity(2).z(), -g * t, 1e-12);
   EXPECT_NEAR(position(2).x(), 20 * radius + 0.2 * t, 1e-12);
   EXPECT_NEAR(position(2).z(), -0.5 * g * t * t, 1e-12);
+}
+
+TEST(System, AParticleBehindAPlateIsPushedByItButNeverPulled)
+{
+  // Three spheres far apart, no gravity, each behind its plate moving at 0.2 m/s and starting
+  // on it at its speed. Pressed back by a load -F, the first moves with its plate, exactly; pulled
+  // by +F, the second leaves it, as a free sphere does (x = x0 + v t + a t^2 / 2, velocity Verlet
+  // exact to rounding). The third is pulled for T and then pressed back: it comes back to its plate
+  // after (1 + sqrt 2) T more (the gap a T^2 / 2 + a T s - a s^2 / 2 closes), never goes behind it,
+  // and moves with it from then on. A checkpoint taken while it is ahead holds the plates: the run
+  // restarted from it, its plates' speed not set again, ends where the uninterrupted one does.
+  const double plate_speed = 0.2, dt = 1e-5;
+  const auto   make_system = [&] {
+    ParticleStore p;
+    for (int k = 0; k < 3; ++k)
+      {
+        p.add(Vec3(0.0, k * 10 * radius, 0.0), radius, density, 0, Vec3(plate_speed, 0.0, 0.0));
+        p.drive(k, Motion::plate);
+      }
+    SystemParameters parameters;
+    parameters.time_step = dt;
+    parameters.gravity   = Vec3::Zero();
+    System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
+    const Vec3 load(1e-3, 0.0, 0.0);
+    system.add_point_load(0, -load);
+    system.add_point_load(1, load);
+    system.add_point_load(2, load);
+    system.initialize();
+    system.set_plate_speed(plate_speed);
+    return system;
+  };
+  System       system = make_system();
+  const double a      = 1e-3 * system.particles().inverse_mass[0];
+  const int    pull_steps = 400;
+  const double T = pull_steps * dt, back_at = T * (2.0 + std::sqrt(2.0));
+  const auto   x = [&](const System &s, const std::uint32_t id) { return s.particles().position[s.slot_of(id)].x(); };
+  const auto   v = [&](const System &s, const std::uint32_t id) { return s.particles().velocity[s.slot_of(id)].x(); };
+  double       furthest_behind = 0.0;
+  std::string  checkpoint;
+  for (int n = 1; system.time() < back_at + 200 * dt; ++n)
+    {
+      system.step();
+      const double t = system.time(), plate = plate_speed * t;
+      ASSERT_NEAR(x(system, 0), plate, 1e-15);
+      ASSERT_EQ(v(system, 0), plate_speed);
+      ASSERT_NEAR(x(system, 1), plate + 0.5 * a * t * t, 1e-13);
+      ASSERT_NEAR(v(system, 1), plate_speed + a * t, 1e-12);
+      furthest_behind = std::max(furthest_behind, plate - x(system, 2));
+      if (n == pull_steps)
+        system.add_point_load(2, Vec3(-2e-3, 0.0, 0.0));
+      if (n == 2 * pull_steps)
+        checkpoint = [&] { std::ostringstream out; system.save_state(out); return out.str(); }();
+      // The reversed load acts from half a step after the pull's end (the step's first half kick
+      // has the pull's force): the return is within a few steps of back_at.
+      if (t < back_at - 5 * dt)
+        ASSERT_GT(x(system, 2) - plate, 0.0) << "t = " << t;
+      if (t > back_at + 5 * dt)
+        {
+          ASSERT_NEAR(x(system, 2), plate, 1e-15) << "t = " << t;
+          ASSERT_EQ(v(system, 2), plate_speed) << "t = " << t;
+        }
+    }
+  EXPECT_LE(furthest_behind, 1e-15);
+  EXPECT_GT(x(system, 1) - plate_speed * system.time(), 1e-6); // the pulled one is well ahead
+
+  System restarted = make_system();
+  restarted.set_plate_speed(0.0); // the checkpoint's speed must come back with it
+  std::istringstream in(checkpoint);
+  restarted.load_state(in);
+  while (restarted.n_steps() < system.n_steps())
+    restarted.step();
+  for (std::uint32_t id = 0; id < 3; ++id)
+    {
+      EXPECT_EQ(x(restarted, id), x(system, id)) << id;
+      EXPECT_EQ(v(restarted, id), v(system, id)) << id;
+    }
 }
 
 TEST(System, AnUnstableRunNamesItsFirstNonFiniteParticleAndItsBonds)
