@@ -114,6 +114,10 @@ namespace floe::dem
       point_data->AddArray(
         make_scalar_array<vtkUnsignedShortArray>("n_broken_bonds", particles.n_broken_bonds));
       point_data->AddArray(make_scalar_array<vtkUnsignedCharArray>("material", particles.material));
+      std::vector<signed char> motion(particles.size());
+      for (std::size_t i = 0; i < motion.size(); ++i)
+        motion[i] = static_cast<signed char>(particles.motion[i]);
+      point_data->AddArray(make_scalar_array<vtkSignedCharArray>("motion", motion));
       point_data->SetActiveScalars("radius");
       return data;
     }

@@ -34,8 +34,9 @@ namespace floe::dem
 
     /// Writes a particle frame at @p time [s] (finite, not before the previous frame): one
     /// vertex cell per particle at its position [m] (render as points, or glyph by radius), with
-    /// point data velocity [m/s], angular_velocity [rad/s], radius [m], id, n_broken_bonds and
-    /// material; and one line cell per bond of @p bonds between its particles' current positions,
+    /// point data velocity [m/s], angular_velocity [rad/s], radius [m], id, n_broken_bonds,
+    /// material and motion (how it is driven: 0 free, 1 prescribed, 2 pushed along x, 3 behind a
+    /// plate; dem::Motion); and one line cell per bond of @p bonds between its particles' current positions,
     /// in the order of the store. Cell data bond_state: 0 intact, 1 broken in tension (+ bending),
     /// 2 broken in shear (+ twist), and -1 on the particles' vertex cells, which are no bond
     /// (threshold bond_state >= 0 to see only the bonds). Reads only first, second and state of

@@ -94,6 +94,7 @@ namespace
                       static_cast<std::uint8_t>(i % 2), Vec3(0.1 * i, 0.0, -0.2));
       particles.angular_velocity[3] = Vec3(0.0, 7.0, 0.0);
       particles.n_broken_bonds[2]   = 1;
+      particles.drive(1, Motion::plate);
       const BondState states[]      = {BondState::intact, BondState::broken_tension,
                                        BondState::broken_shear};
       for (std::uint32_t k = 0; k < 3; ++k)
@@ -128,6 +129,8 @@ TEST(VtkSeriesWriter, ParticleFrameReadsBackWithBondsAsLines)
   EXPECT_EQ(points->GetArray("id")->GetTuple1(2), 2.0);
   EXPECT_EQ(points->GetArray("n_broken_bonds")->GetTuple1(2), 1.0);
   EXPECT_EQ(points->GetArray("material")->GetTuple1(1), 1.0);
+  EXPECT_EQ(points->GetArray("motion")->GetTuple1(1), 3.0); // behind a plate
+  EXPECT_EQ(points->GetArray("motion")->GetTuple1(0), 0.0); // free
 
   // Cells are ordered verts, lines: bond k is cell 4 + k, joining particles k and k + 1.
   vtkDataArray *state = data->GetCellData()->GetArray("bond_state");
