@@ -34,7 +34,8 @@ namespace floe::dem
 
   /// Drives a system's ice by a drift schedule with a ramp: before each step through the ramp
   /// it gives every driven particle (prescribed or pushed) the step's mean drift speed along x,
-  /// and the plates behind those driven by a plate (System::set_plate_speed()) the same, and, where the current follows the ice, sets the water's current to it. Once a step starts
+  /// and the plates behind those driven by a plate (System::set_plate_speed()) the same, and,
+  /// where the current follows the ice, sets the water's current to it. Once a step starts
   /// after the ramp it sets the full speed a last time (the first step of a run restarted after
   /// the ramp: the system was built with the current at rest) and then does nothing: the driven
   /// particles keep their speed on their own. A system taken back to a time before that step (an

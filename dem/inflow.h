@@ -10,7 +10,7 @@
 // pitches with the sheet) or a row behind a plate continues where the row is now: past its back
 // particle by the row's last spacing, moving with it, instead of overlapping it (the plate's face
 // of each of its particles then lies where the particle goes in). The batch's particles are driven
-// (the pusher strip, prescribed or pushed); at each feed the driven particles that have crossed
+// (the pusher strip, prescribed, pushed or behind a plate); at each feed the driven particles that have crossed
 // the release line become free, so that the pusher strip stays at the boundary instead of
 // drifting with the sheet; and those that have lost every bond (broken off, rubble) become free
 // at the step their last bond broke: a bond-less particle still driven along the drift is a

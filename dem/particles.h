@@ -19,7 +19,7 @@ namespace floe::dem
   /// Newton's laws behind a plate: its centre may not fall behind its plate's face
   /// (ParticleStore::plate_x), which moves along +x with the drift, and it is free ahead of it (a
   /// pusher plate's row: it pushes the sheet and never pulls it, so it does not hold the sheet's
-  /// back square, as the study's plate does not).
+  /// back square).
   enum class Motion : std::int8_t
   {
     free       = 0,
