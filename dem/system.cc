@@ -202,8 +202,18 @@ namespace floe::dem
       if (batch.material[k] >= materials_.n_materials())
         throw InputError("an added particle has material " + std::to_string(batch.material[k]) +
                          ", but the scene defines " + std::to_string(materials_.n_materials()) + " materials");
+    const std::size_t n_before_batch = particles_.size();
+    const std::vector<bool> taken = places_taken(batch);
     particles_.append(batch);
     n_added_ += batch.size();
+    std::vector<std::uint32_t> kept(n_before_batch);
+    std::iota(kept.begin(), kept.end(), 0u);
+    for (std::size_t k = 0; k < batch.size(); ++k)
+      if (!taken[k])
+        kept.push_back(n_before_batch + k);
+    n_left_out_ += particles_.size() - kept.size();
+    if (kept.size() < particles_.size())
+      particles_.reorder(kept); // the slots before the batch's stay as they are
     position_at_build_.resize(particles_.size(), Vec3::Zero());
     rebuild();
     if (pairs.empty())
@@ -227,6 +237,34 @@ namespace floe::dem
     std::iota(same_slots.begin(), same_slots.end(), 0u);
     bonds_.remap(same_slots);
     rebuild();
+  }
+
+  std::vector<bool>
+  System::places_taken(const ParticleStore &batch) const
+  {
+    std::vector<bool> taken(batch.size(), false);
+    if (batch.empty())
+      return taken;
+    double low = HUGE_VAL, high = -HUGE_VAL, largest_radius = 0.0;
+    for (std::size_t k = 0; k < batch.size(); ++k)
+      {
+        low            = std::min(low, batch.position[k].x());
+        high           = std::max(high, batch.position[k].x());
+        largest_radius = std::max(largest_radius, batch.radius[k]);
+      }
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      {
+        const double x = particles_.position[i].x(), reach = largest_radius + particles_.radius[i];
+        if (x < low - reach || x > high + reach)
+          continue;
+        for (std::size_t k = 0; k < batch.size(); ++k)
+          {
+            const double closest = (1.0 - named_bond_strain_limit) * (batch.radius[k] + particles_.radius[i]);
+            if ((batch.position[k] - particles_.position[i]).squaredNorm() < closest * closest)
+              taken[k] = true;
+          }
+      }
+    return taken;
   }
 
   void
@@ -584,6 +622,7 @@ namespace floe::dem
       archive(n_added_);
       archive(n_bonds_added_);
       archive(n_bonds_refused_);
+      archive(n_left_out_);
       archive(plate_speed_);
     });
     archive.section("particles", [&] {

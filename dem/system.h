@@ -133,8 +133,11 @@ namespace floe::dem
     /// strain would leave bonds out. A pair with a particle no longer in the system, or whose
     /// spheres are not within named_bond_strain_limit of touching, is refused (counted by
     /// n_bonds_refused()). Their forces count from the next step. After initialize(); they
-    /// must be of the scene's materials, and as far from the rest as the scene's time step allows (the step
-    /// is not checked again).
+    /// must be of the scene's materials. A particle of the batch whose place is taken (a sphere
+    /// there overlaps it by more than named_bond_strain_limit of the two radii) is left out: its
+    /// id is used up, it is counted (n_particles_left_out()) and its pairs are refused. Put in,
+    /// the overlap's contact would fling both apart (a fed row at the flexible cone's window back,
+    /// put 6 % of the radii into a particle the centre-line crack had let in, broke the back up).
     void add_particles(const ParticleStore &batch, const std::vector<BondedPair> &pairs);
 
     /// Advances one time step. Throws InstabilityError (step, time, bound) when the state turns
@@ -168,7 +171,9 @@ namespace floe::dem
     }
     std::size_t   n_rebuilds() const { return n_rebuilds_; }
     std::size_t   n_bonds_initial() const { return n_bonds_initial_; }
-    std::size_t   n_particles_added() const { return n_added_; }       ///< by add_particles()
+    std::size_t   n_particles_added() const { return n_added_; }       ///< by add_particles(), left out or not
+    /// Particles add_particles() left out, their place taken.
+    std::size_t   n_particles_left_out() const { return n_left_out_; }
     std::size_t   n_bonds_added() const { return n_bonds_added_; }     ///< by add_particles()
     /// Pairs add_particles() was asked to bond and did not: a particle gone, or not touching.
     std::size_t   n_bonds_refused() const { return n_bonds_refused_; }
@@ -197,6 +202,9 @@ namespace floe::dem
     /// Throws InstabilityError naming the step, the first non-finite particle (where it was, its
     /// bonds) and the time-step bounds.
     [[noreturn]] void throw_instability(std::int64_t n_non_finite) const;
+    /// For each particle of @p batch, whether a particle of the system overlaps its place by
+    /// more than named_bond_strain_limit of the two radii.
+    std::vector<bool> places_taken(const ParticleStore &batch) const;
     void kick();
     bool needs_rebuild() const;
     void rebuild();
@@ -240,6 +248,7 @@ namespace floe::dem
     std::size_t   n_added_ = 0;
     std::size_t   n_bonds_added_ = 0;
     std::size_t   n_bonds_refused_ = 0;
+    std::size_t   n_left_out_ = 0;
     bool          initialized_ = false;
   };
 } // namespace floe::dem

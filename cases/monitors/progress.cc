@@ -37,8 +37,10 @@ namespace floe::cases
     const double       n       = static_cast<double>(system.particles().size());
     const double       rate    = static_cast<double>(system.n_particle_steps() - first_particle_steps_) / seconds;
     // The inflow's refused bonds only where there are any: a sheet whose back has broken up.
-    const std::string refused =
+    std::string refused =
       system.n_bonds_refused() > 0 ? ", inflow bonds refused " + std::to_string(system.n_bonds_refused()) : "";
+    if (system.n_particles_left_out() > 0)
+      refused += ", fed particles left out (place taken) " + std::to_string(system.n_particles_left_out());
     const DroppedParticles dropped = dropped_particles(system);
     std::printf("t = %.4f s (%.1f %%), step %llu, %.3g particle-steps/s, broken bonds %zu, cleared %zu, lost %zu%s, "
                 "about %.0f s left\n",

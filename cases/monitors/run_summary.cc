@@ -35,6 +35,7 @@ namespace floe::cases
     summary["particles_fed"]             = system.n_particles_added();
     summary["bonds_fed"]                 = system.n_bonds_added();
     summary["bonds_refused"]             = system.n_bonds_refused();
+    summary["fed_particles_left_out"]    = system.n_particles_left_out();
     summary["steps"]                     = system.n_steps();
     summary["particle_steps"]            = system.n_particle_steps();
     summary["dt"]                        = system.time_step();

@@ -343,6 +343,38 @@ TEST(System, AParticleBehindAPlateIsPushedByItButNeverPulled)
     }
 }
 
+TEST(System, AnAddedParticleWhosePlaceIsTakenIsLeftOut)
+{
+  // A sphere at rest; a batch of three: one 5 % of the radii into it, one 0.5 % into it (within
+  // the named-bond limit of touching), one far off. The first is left out (its id used up, its
+  // pair refused), the other two go in, the second bonded to the sphere.
+  ParticleStore p;
+  p.add(Vec3::Zero(), radius, density, 0);
+  SystemParameters parameters;
+  parameters.time_step = 1e-6;
+  parameters.gravity   = Vec3::Zero();
+  System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
+  system.add_bonds(ParallelBondParameters{});
+  system.initialize();
+  ParticleStore batch;
+  batch.add(Vec3(0.95 * 2 * radius, 0.0, 0.0), radius, density, 0);
+  batch.add(Vec3(0.0, 0.995 * 2 * radius, 0.0), radius, density, 0);
+  batch.add(Vec3(0.0, 0.0, 10 * radius), radius, density, 0);
+  system.add_particles(batch, {{0, 1}, {0, 2}});
+  EXPECT_EQ(system.particles().size(), 3u);
+  EXPECT_EQ(system.n_particles_added(), 3u);
+  EXPECT_EQ(system.n_particles_left_out(), 1u);
+  EXPECT_EQ(system.particles().next_id(), 4u);
+  EXPECT_EQ(system.slot_of(1), invalid_slot);
+  ASSERT_NE(system.slot_of(2), invalid_slot);
+  ASSERT_NE(system.slot_of(3), invalid_slot);
+  EXPECT_EQ(system.particles().position[system.slot_of(3)], Vec3(0.0, 0.0, 10 * radius));
+  EXPECT_EQ(system.n_bonds_added(), 1u);
+  EXPECT_EQ(system.n_bonds_refused(), 1u);
+  system.step(); // and the run goes on with them
+  EXPECT_EQ(system.particles().size(), 3u);
+}
+
 TEST(System, AnUnstableRunNamesItsFirstNonFiniteParticleAndItsBonds)
 {
   // The centre of a 3 x 3 x 3 block (id 13) goes non-finite: the run stops at that step, naming
