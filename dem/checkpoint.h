@@ -28,8 +28,9 @@ namespace floe::dem
     /// 4: the time section counts the particles and bonds added while running; 5: and the bonds
     /// refused; 6: and the particle-steps; 7: the particles dropped counted by the domain's face
     /// 8: the coupling's interface account keeps each window's work; 9: the particles keep their
-    /// plate's face, the time section the plates' speed; 10: and the fed particles left out
-    static constexpr std::uint32_t format_version = 10;
+    /// plate's face, the time section the plates' speed; 10: and the fed particles left out;
+    /// 11: and the loose particles fed ones replaced
+    static constexpr std::uint32_t format_version = 11;
 
     /// An archive writing to @p out; writes the header at once.
     static StateArchive writer(std::ostream &out);

@@ -4,6 +4,7 @@
 #include "dem/contact/particle_contact.h"
 #include "dem/input_error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -203,19 +204,21 @@ namespace floe::dem
         throw InputError("an added particle has material " + std::to_string(batch.material[k]) +
                          ", but the scene defines " + std::to_string(materials_.n_materials()) + " materials");
     const std::size_t n_before_batch = particles_.size();
-    const std::vector<bool> taken = places_taken(batch);
+    PlacesTaken       taken          = places_taken(batch);
     particles_.append(batch);
     n_added_ += batch.size();
     std::vector<std::uint32_t> kept(n_before_batch);
     std::iota(kept.begin(), kept.end(), 0u);
     for (std::size_t k = 0; k < batch.size(); ++k)
-      if (!taken[k])
+      if (!taken.by_bonded[k])
         kept.push_back(n_before_batch + k);
     n_left_out_ += particles_.size() - kept.size();
     if (kept.size() < particles_.size())
       particles_.reorder(kept); // the slots before the batch's stay as they are
+    n_replaced_ += std::count(taken.replaced.begin(), taken.replaced.end(), true);
+    taken.replaced.resize(particles_.size(), false);
     position_at_build_.resize(particles_.size(), Vec3::Zero());
-    rebuild();
+    rebuild(taken.replaced);
     if (pairs.empty())
       return;
     const std::size_t n_before = bonds_.size();
@@ -239,10 +242,10 @@ namespace floe::dem
     rebuild();
   }
 
-  std::vector<bool>
+  System::PlacesTaken
   System::places_taken(const ParticleStore &batch) const
   {
-    std::vector<bool> taken(batch.size(), false);
+    PlacesTaken taken{std::vector<bool>(batch.size(), false), std::vector<bool>(particles_.size(), false)};
     if (batch.empty())
       return taken;
     double low = HUGE_VAL, high = -HUGE_VAL, largest_radius = 0.0;
@@ -252,6 +255,12 @@ namespace floe::dem
         high           = std::max(high, batch.position[k].x());
         largest_radius = std::max(largest_radius, batch.radius[k]);
       }
+    // Without a bond model nothing is loose: every sphere is the scene's.
+    std::vector<bool> bonded(particles_.size(), !has_bonds());
+    for (std::size_t b = 0; b < bonds_.size(); ++b)
+      if (bonds_.state[b] == BondState::intact)
+        bonded[bonds_.first[b]] = bonded[bonds_.second[b]] = true;
+    std::vector<std::pair<std::size_t, std::size_t>> loose_in_place; // (system particle, batch particle)
     for (std::size_t i = 0; i < particles_.size(); ++i)
       {
         const double x = particles_.position[i].x(), reach = largest_radius + particles_.radius[i];
@@ -260,10 +269,17 @@ namespace floe::dem
         for (std::size_t k = 0; k < batch.size(); ++k)
           {
             const double closest = (1.0 - named_bond_strain_limit) * (batch.radius[k] + particles_.radius[i]);
-            if ((batch.position[k] - particles_.position[i]).squaredNorm() < closest * closest)
-              taken[k] = true;
+            if ((batch.position[k] - particles_.position[i]).squaredNorm() >= closest * closest)
+              continue;
+            if (bonded[i])
+              taken.by_bonded[k] = true;
+            else
+              loose_in_place.emplace_back(i, k);
           }
       }
+    for (const auto &[i, k] : loose_in_place)
+      if (!taken.by_bonded[k])
+        taken.replaced[i] = true;
     return taken;
   }
 
@@ -374,10 +390,10 @@ namespace floe::dem
     return false;
   }
 
-  // A rebuild: broken bonds hand their pairs to the contact search, escaped particles are
-  // dropped, the rest sorted by cell; bonds, histories and walls follow the new slots.
+  // A rebuild: broken bonds hand their pairs to the contact search, escaped particles (and
+  // those to drop) are dropped, the rest sorted by cell; bonds, histories and walls follow the new slots.
   void
-  System::rebuild()
+  System::rebuild(const std::vector<bool> &drop)
   {
     std::vector<PairHistory> histories;
     neighbours_.collect_histories(histories);
@@ -385,10 +401,13 @@ namespace floe::dem
       histories.push_back(h);
 
     std::vector<bool> keep(particles_.size(), true);
+    for (std::size_t i = 0; i < drop.size(); ++i)
+      keep[i] = !drop[i];
     if (parameters_.domain)
       for (std::size_t i = 0; i < particles_.size(); ++i)
-        if (keep[i] = parameters_.domain->contains(particles_.position[i]); !keep[i])
+        if (keep[i] && !parameters_.domain->contains(particles_.position[i]))
           {
+            keep[i]         = false;
             const auto face = static_cast<std::size_t>(parameters_.domain->face_left(particles_.position[i]));
             ++n_dropped_[face];
             last_dropped_[face] = DroppedParticle{particles_.id[i], time_, particles_.position[i], particles_.velocity[i]};
@@ -623,6 +642,7 @@ namespace floe::dem
       archive(n_bonds_added_);
       archive(n_bonds_refused_);
       archive(n_left_out_);
+      archive(n_replaced_);
       archive(plate_speed_);
     });
     archive.section("particles", [&] {

@@ -134,10 +134,15 @@ namespace floe::dem
     /// spheres are not within named_bond_strain_limit of touching, is refused (counted by
     /// n_bonds_refused()). Their forces count from the next step. After initialize(); they
     /// must be of the scene's materials. A particle of the batch whose place is taken (a sphere
-    /// there overlaps it by more than named_bond_strain_limit of the two radii) is left out: its
-    /// id is used up, it is counted (n_particles_left_out()) and its pairs are refused. Put in,
-    /// the overlap's contact would fling both apart (a fed row at the flexible cone's window back,
-    /// put 6 % of the radii into a particle the centre-line crack had let in, broke the back up).
+    /// there overlaps it by more than named_bond_strain_limit of the two radii) would, put in,
+    /// fling both apart by the overlap's contact (a fed row at the flexible cone's window back,
+    /// put 6 % of the radii into a piece the centre-line crack had let in, broke the back up).
+    /// Where a bonded sphere takes the place, the sheet is there: the batch's particle is left
+    /// out, its id used up, its pairs refused (counted by n_particles_left_out()). Where only
+    /// bond-less spheres take it (loose pieces at the boundary, where the intact ice enters),
+    /// the batch's particle replaces them: they leave the system (counted by
+    /// n_particles_replaced()). Leaving it out instead left a hole that the next rows, unbonded
+    /// round it, widened (the same back, 144 fed particles left out in the next 0.6 s).
     void add_particles(const ParticleStore &batch, const std::vector<BondedPair> &pairs);
 
     /// Advances one time step. Throws InstabilityError (step, time, bound) when the state turns
@@ -174,6 +179,8 @@ namespace floe::dem
     std::size_t   n_particles_added() const { return n_added_; }       ///< by add_particles(), left out or not
     /// Particles add_particles() left out, their place taken.
     std::size_t   n_particles_left_out() const { return n_left_out_; }
+    /// Bond-less particles add_particles() replaced by the batch's particle in their place.
+    std::size_t   n_particles_replaced() const { return n_replaced_; }
     std::size_t   n_bonds_added() const { return n_bonds_added_; }     ///< by add_particles()
     /// Pairs add_particles() was asked to bond and did not: a particle gone, or not touching.
     std::size_t   n_bonds_refused() const { return n_bonds_refused_; }
@@ -202,12 +209,18 @@ namespace floe::dem
     /// Throws InstabilityError naming the step, the first non-finite particle (where it was, its
     /// bonds) and the time-step bounds.
     [[noreturn]] void throw_instability(std::int64_t n_non_finite) const;
-    /// For each particle of @p batch, whether a particle of the system overlaps its place by
-    /// more than named_bond_strain_limit of the two radii.
-    std::vector<bool> places_taken(const ParticleStore &batch) const;
+    /// Where the system's particles overlap the places of @p batch's by more than
+    /// named_bond_strain_limit of the two radii (add_particles()).
+    struct PlacesTaken
+    {
+      std::vector<bool> by_bonded; ///< per batch particle: a bonded particle overlaps it (left out)
+      std::vector<bool> replaced;  ///< per system particle: bond-less, in the place of one put in
+    };
+    PlacesTaken places_taken(const ParticleStore &batch) const;
     void kick();
     bool needs_rebuild() const;
-    void rebuild();
+    /// @p drop: per slot, particles to take out besides those that left the domain.
+    void rebuild(const std::vector<bool> &drop = {});
     void compute_forces();
     void add_body_forces();
     void apply_local_damping();
@@ -249,6 +262,7 @@ namespace floe::dem
     std::size_t   n_bonds_added_ = 0;
     std::size_t   n_bonds_refused_ = 0;
     std::size_t   n_left_out_ = 0;
+    std::size_t   n_replaced_ = 0;
     bool          initialized_ = false;
   };
 } // namespace floe::dem

@@ -41,6 +41,8 @@ namespace floe::cases
       system.n_bonds_refused() > 0 ? ", inflow bonds refused " + std::to_string(system.n_bonds_refused()) : "";
     if (system.n_particles_left_out() > 0)
       refused += ", fed particles left out (place taken) " + std::to_string(system.n_particles_left_out());
+    if (system.n_particles_replaced() > 0)
+      refused += ", loose particles replaced by fed ones " + std::to_string(system.n_particles_replaced());
     const DroppedParticles dropped = dropped_particles(system);
     std::printf("t = %.4f s (%.1f %%), step %llu, %.3g particle-steps/s, broken bonds %zu, cleared %zu, lost %zu%s, "
                 "about %.0f s left\n",

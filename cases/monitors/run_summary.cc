@@ -36,6 +36,7 @@ namespace floe::cases
     summary["bonds_fed"]                 = system.n_bonds_added();
     summary["bonds_refused"]             = system.n_bonds_refused();
     summary["fed_particles_left_out"]    = system.n_particles_left_out();
+    summary["loose_particles_replaced"]  = system.n_particles_replaced();
     summary["steps"]                     = system.n_steps();
     summary["particle_steps"]            = system.n_particle_steps();
     summary["dt"]                        = system.time_step();

@@ -343,36 +343,47 @@ TEST(System, AParticleBehindAPlateIsPushedByItButNeverPulled)
     }
 }
 
-TEST(System, AnAddedParticleWhosePlaceIsTakenIsLeftOut)
+TEST(System, AnAddedParticleIsLeftOutOfTheSheetsPlaceAndReplacesALoosePiece)
 {
-  // A sphere at rest; a batch of three: one 5 % of the radii into it, one 0.5 % into it (within
-  // the named-bond limit of touching), one far off. The first is left out (its id used up, its
-  // pair refused), the other two go in, the second bonded to the sphere.
+  // Two bonded spheres at rest (ids 0, 1: the sheet) and a bond-less one far off (id 2: a loose
+  // piece). A batch of four: one 5 % of the radii into sphere 0, one 0.5 % into it (within the
+  // named-bond limit of touching), one in the loose piece's place, one far off. The first is left
+  // out (its id used up, its pair refused); the loose piece leaves, replaced by the third; the
+  // second goes in bonded to sphere 0.
   ParticleStore p;
   p.add(Vec3::Zero(), radius, density, 0);
+  p.add(Vec3(2 * radius, 0.0, 0.0), radius, density, 0);
+  const Vec3 loose_piece(0.0, 0.0, 20 * radius);
+  p.add(loose_piece, radius, density, 0);
   SystemParameters parameters;
   parameters.time_step = 1e-6;
   parameters.gravity   = Vec3::Zero();
   System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
   system.add_bonds(ParallelBondParameters{});
   system.initialize();
+  ASSERT_EQ(system.bonds().size(), 1u);
   ParticleStore batch;
-  batch.add(Vec3(0.95 * 2 * radius, 0.0, 0.0), radius, density, 0);
-  batch.add(Vec3(0.0, 0.995 * 2 * radius, 0.0), radius, density, 0);
-  batch.add(Vec3(0.0, 0.0, 10 * radius), radius, density, 0);
-  system.add_particles(batch, {{0, 1}, {0, 2}});
-  EXPECT_EQ(system.particles().size(), 3u);
-  EXPECT_EQ(system.n_particles_added(), 3u);
+  batch.add(Vec3(-0.95 * 2 * radius, 0.0, 0.0), radius, density, 0);  // id 3
+  batch.add(Vec3(0.0, 0.995 * 2 * radius, 0.0), radius, density, 0); // id 4
+  batch.add(loose_piece + Vec3(0.1 * radius, 0.0, 0.0), radius, density, 0); // id 5
+  batch.add(Vec3(0.0, -10 * radius, 0.0), radius, density, 0);       // id 6
+  system.add_particles(batch, {{0, 3}, {0, 4}, {2, 5}});
+  EXPECT_EQ(system.particles().size(), 5u);
+  EXPECT_EQ(system.n_particles_added(), 4u);
   EXPECT_EQ(system.n_particles_left_out(), 1u);
-  EXPECT_EQ(system.particles().next_id(), 4u);
-  EXPECT_EQ(system.slot_of(1), invalid_slot);
-  ASSERT_NE(system.slot_of(2), invalid_slot);
-  ASSERT_NE(system.slot_of(3), invalid_slot);
-  EXPECT_EQ(system.particles().position[system.slot_of(3)], Vec3(0.0, 0.0, 10 * radius));
+  EXPECT_EQ(system.n_particles_replaced(), 1u);
+  EXPECT_EQ(system.particles().next_id(), 7u);
+  EXPECT_EQ(system.slot_of(2), invalid_slot);
+  EXPECT_EQ(system.slot_of(3), invalid_slot);
+  for (const std::uint32_t id : {0u, 1u, 4u, 5u, 6u})
+    ASSERT_NE(system.slot_of(id), invalid_slot) << id;
+  EXPECT_EQ(system.particles().position[system.slot_of(5)], loose_piece + Vec3(0.1 * radius, 0.0, 0.0));
   EXPECT_EQ(system.n_bonds_added(), 1u);
-  EXPECT_EQ(system.n_bonds_refused(), 1u);
+  EXPECT_EQ(system.n_bonds_refused(), 2u);
+  EXPECT_EQ(system.bonds().size(), 2u);
   system.step(); // and the run goes on with them
-  EXPECT_EQ(system.particles().size(), 3u);
+  EXPECT_EQ(system.particles().size(), 5u);
+  EXPECT_EQ(system.n_dropped_particles(), 0u); // the replaced piece is not counted as lost
 }
 
 TEST(System, AnUnstableRunNamesItsFirstNonFiniteParticleAndItsBonds)
