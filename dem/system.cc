@@ -16,6 +16,36 @@ namespace floe::dem
 {
   namespace
   {
+    /// For each of @p n particles, the number of particles in its piece: those it is joined to
+    /// through intact bonds of @p bonds, itself included (union by size with path halving).
+    std::vector<std::uint32_t>
+    piece_sizes(const std::size_t n, const BondStore &bonds)
+    {
+      std::vector<std::uint32_t> parent(n), size(n, 1);
+      std::iota(parent.begin(), parent.end(), 0u);
+      const auto root = [&](std::uint32_t i) {
+        while (parent[i] != i)
+          i = parent[i] = parent[parent[i]];
+        return i;
+      };
+      for (std::size_t b = 0; b < bonds.size(); ++b)
+        {
+          if (bonds.state[b] != BondState::intact)
+            continue;
+          std::uint32_t a = root(bonds.first[b]), c = root(bonds.second[b]);
+          if (a == c)
+            continue;
+          if (size[a] < size[c])
+            std::swap(a, c);
+          parent[c] = a;
+          size[a] += size[c];
+        }
+      std::vector<std::uint32_t> piece(n);
+      for (std::uint32_t i = 0; i < n; ++i)
+        piece[i] = size[root(i)];
+      return piece;
+    }
+
     /// v += dt/2 a and w += dt/2 alpha of particle @p i as its motion allows; one on its plate's
     /// face is not slowed below the plate's speed @p plate_speed [m/s].
     inline void
@@ -210,7 +240,7 @@ namespace floe::dem
     std::vector<std::uint32_t> kept(n_before_batch);
     std::iota(kept.begin(), kept.end(), 0u);
     for (std::size_t k = 0; k < batch.size(); ++k)
-      if (!taken.by_bonded[k])
+      if (!taken.by_sheet[k])
         kept.push_back(n_before_batch + k);
     n_left_out_ += particles_.size() - kept.size();
     if (kept.size() < particles_.size())
@@ -255,11 +285,10 @@ namespace floe::dem
         high           = std::max(high, batch.position[k].x());
         largest_radius = std::max(largest_radius, batch.radius[k]);
       }
-    // Without a bond model nothing is loose: every sphere is the scene's.
-    std::vector<bool> bonded(particles_.size(), !has_bonds());
-    for (std::size_t b = 0; b < bonds_.size(); ++b)
-      if (bonds_.state[b] == BondState::intact)
-        bonded[bonds_.first[b]] = bonded[bonds_.second[b]] = true;
+    // A piece smaller than the batch (a row of the sheet's width) cannot be the sheet the batch
+    // joins: it is rubble. Without a bond model nothing is loose: every sphere is the scene's.
+    const std::vector<std::uint32_t> piece = piece_sizes(particles_.size(), bonds_);
+    const auto loose = [&](const std::size_t i) { return has_bonds() && piece[i] < batch.size(); };
     std::vector<std::pair<std::size_t, std::size_t>> loose_in_place; // (system particle, batch particle)
     for (std::size_t i = 0; i < particles_.size(); ++i)
       {
@@ -271,14 +300,14 @@ namespace floe::dem
             const double closest = (1.0 - named_bond_strain_limit) * (batch.radius[k] + particles_.radius[i]);
             if ((batch.position[k] - particles_.position[i]).squaredNorm() >= closest * closest)
               continue;
-            if (bonded[i])
-              taken.by_bonded[k] = true;
-            else
+            if (loose(i))
               loose_in_place.emplace_back(i, k);
+            else
+              taken.by_sheet[k] = true;
           }
       }
     for (const auto &[i, k] : loose_in_place)
-      if (!taken.by_bonded[k])
+      if (!taken.by_sheet[k])
         taken.replaced[i] = true;
     return taken;
   }

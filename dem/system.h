@@ -137,12 +137,14 @@ namespace floe::dem
     /// there overlaps it by more than named_bond_strain_limit of the two radii) would, put in,
     /// fling both apart by the overlap's contact (a fed row at the flexible cone's window back,
     /// put 6 % of the radii into a piece the centre-line crack had let in, broke the back up).
-    /// Where a bonded sphere takes the place, the sheet is there: the batch's particle is left
-    /// out, its id used up, its pairs refused (counted by n_particles_left_out()). Where only
-    /// bond-less spheres take it (loose pieces at the boundary, where the intact ice enters),
-    /// the batch's particle replaces them: they leave the system (counted by
+    /// Where a sphere of the sheet takes the place, the batch's particle is left out, its id
+    /// used up, its pairs refused (counted by n_particles_left_out()). Where only spheres of
+    /// loose pieces take it (pieces, joined by intact bonds, of fewer particles than the batch, a
+    /// row of the sheet's width: rubble at the boundary, where the intact ice enters), the
+    /// batch's particle replaces them: they leave the system (counted by
     /// n_particles_replaced()). Leaving it out instead left a hole that the next rows, unbonded
-    /// round it, widened (the same back, 144 fed particles left out in the next 0.6 s).
+    /// round it, widened (the same back, a two-particle piece in the place of four fed ones:
+    /// 144 fed particles left out in the next 0.6 s).
     void add_particles(const ParticleStore &batch, const std::vector<BondedPair> &pairs);
 
     /// Advances one time step. Throws InstabilityError (step, time, bound) when the state turns
@@ -179,7 +181,7 @@ namespace floe::dem
     std::size_t   n_particles_added() const { return n_added_; }       ///< by add_particles(), left out or not
     /// Particles add_particles() left out, their place taken.
     std::size_t   n_particles_left_out() const { return n_left_out_; }
-    /// Bond-less particles add_particles() replaced by the batch's particle in their place.
+    /// Particles of loose pieces add_particles() replaced by the batch's particle in their place.
     std::size_t   n_particles_replaced() const { return n_replaced_; }
     std::size_t   n_bonds_added() const { return n_bonds_added_; }     ///< by add_particles()
     /// Pairs add_particles() was asked to bond and did not: a particle gone, or not touching.
@@ -213,8 +215,8 @@ namespace floe::dem
     /// named_bond_strain_limit of the two radii (add_particles()).
     struct PlacesTaken
     {
-      std::vector<bool> by_bonded; ///< per batch particle: a bonded particle overlaps it (left out)
-      std::vector<bool> replaced;  ///< per system particle: bond-less, in the place of one put in
+      std::vector<bool> by_sheet; ///< per batch particle: a particle of the sheet overlaps it (left out)
+      std::vector<bool> replaced; ///< per system particle: of a loose piece, in the place of one put in
     };
     PlacesTaken places_taken(const ParticleStore &batch) const;
     void kick();

@@ -345,45 +345,47 @@ TEST(System, AParticleBehindAPlateIsPushedByItButNeverPulled)
 
 TEST(System, AnAddedParticleIsLeftOutOfTheSheetsPlaceAndReplacesALoosePiece)
 {
-  // Two bonded spheres at rest (ids 0, 1: the sheet) and a bond-less one far off (id 2: a loose
-  // piece). A batch of four: one 5 % of the radii into sphere 0, one 0.5 % into it (within the
-  // named-bond limit of touching), one in the loose piece's place, one far off. The first is left
-  // out (its id used up, its pair refused); the loose piece leaves, replaced by the third; the
+  // A row of four bonded spheres at rest (ids 0 to 3: the sheet, a piece as large as the batch)
+  // and a bonded pair far off (ids 4, 5: a loose piece, smaller than the batch). A batch of four:
+  // one 5 % of the radii into sphere 0, one 0.5 % into it (within the named-bond limit of
+  // touching), one in the place of sphere 4 (not of 5), one far off. The first is left out (its
+  // id used up, its pair refused); sphere 4 leaves, replaced by the third, and 5 stays; the
   // second goes in bonded to sphere 0.
   ParticleStore p;
-  p.add(Vec3::Zero(), radius, density, 0);
-  p.add(Vec3(2 * radius, 0.0, 0.0), radius, density, 0);
+  for (int k = 0; k < 4; ++k)
+    p.add(Vec3(2 * k * radius, 0.0, 0.0), radius, density, 0);
   const Vec3 loose_piece(0.0, 0.0, 20 * radius);
   p.add(loose_piece, radius, density, 0);
+  p.add(loose_piece + Vec3(2 * radius, 0.0, 0.0), radius, density, 0);
   SystemParameters parameters;
   parameters.time_step = 1e-6;
   parameters.gravity   = Vec3::Zero();
   System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
   system.add_bonds(ParallelBondParameters{});
   system.initialize();
-  ASSERT_EQ(system.bonds().size(), 1u);
+  ASSERT_EQ(system.bonds().size(), 4u);
   ParticleStore batch;
-  batch.add(Vec3(-0.95 * 2 * radius, 0.0, 0.0), radius, density, 0);  // id 3
-  batch.add(Vec3(0.0, 0.995 * 2 * radius, 0.0), radius, density, 0); // id 4
-  batch.add(loose_piece + Vec3(0.1 * radius, 0.0, 0.0), radius, density, 0); // id 5
-  batch.add(Vec3(0.0, -10 * radius, 0.0), radius, density, 0);       // id 6
-  system.add_particles(batch, {{0, 3}, {0, 4}, {2, 5}});
-  EXPECT_EQ(system.particles().size(), 5u);
+  batch.add(Vec3(-0.95 * 2 * radius, 0.0, 0.0), radius, density, 0);             // id 6
+  batch.add(Vec3(0.0, 0.995 * 2 * radius, 0.0), radius, density, 0);            // id 7
+  batch.add(loose_piece - Vec3(0.1 * radius, 0.0, 0.0), radius, density, 0);    // id 8
+  batch.add(Vec3(0.0, -10 * radius, 0.0), radius, density, 0);                  // id 9
+  system.add_particles(batch, {{0, 6}, {0, 7}, {4, 8}});
+  EXPECT_EQ(system.particles().size(), 8u);
   EXPECT_EQ(system.n_particles_added(), 4u);
   EXPECT_EQ(system.n_particles_left_out(), 1u);
   EXPECT_EQ(system.n_particles_replaced(), 1u);
-  EXPECT_EQ(system.particles().next_id(), 7u);
-  EXPECT_EQ(system.slot_of(2), invalid_slot);
-  EXPECT_EQ(system.slot_of(3), invalid_slot);
-  for (const std::uint32_t id : {0u, 1u, 4u, 5u, 6u})
+  EXPECT_EQ(system.particles().next_id(), 10u);
+  EXPECT_EQ(system.slot_of(4), invalid_slot);
+  EXPECT_EQ(system.slot_of(6), invalid_slot);
+  for (const std::uint32_t id : {0u, 1u, 2u, 3u, 5u, 7u, 8u, 9u})
     ASSERT_NE(system.slot_of(id), invalid_slot) << id;
-  EXPECT_EQ(system.particles().position[system.slot_of(5)], loose_piece + Vec3(0.1 * radius, 0.0, 0.0));
+  EXPECT_EQ(system.particles().position[system.slot_of(8)], loose_piece - Vec3(0.1 * radius, 0.0, 0.0));
   EXPECT_EQ(system.n_bonds_added(), 1u);
   EXPECT_EQ(system.n_bonds_refused(), 2u);
-  EXPECT_EQ(system.bonds().size(), 2u);
+  EXPECT_EQ(system.bonds().size(), 4u); // the sheet's three and the new one; the piece's went with 4
   system.step(); // and the run goes on with them
-  EXPECT_EQ(system.particles().size(), 5u);
-  EXPECT_EQ(system.n_dropped_particles(), 0u); // the replaced piece is not counted as lost
+  EXPECT_EQ(system.particles().size(), 8u);
+  EXPECT_EQ(system.n_dropped_particles(), 0u); // the replaced sphere is not counted as lost
 }
 
 TEST(System, AnUnstableRunNamesItsFirstNonFiniteParticleAndItsBonds)
