@@ -285,8 +285,8 @@ namespace floe::dem
         high           = std::max(high, batch.position[k].x());
         largest_radius = std::max(largest_radius, batch.radius[k]);
       }
-    // A piece smaller than the batch (a row of the sheet's width) cannot be the sheet the batch
-    // joins: it is rubble. Without a bond model nothing is loose: every sphere is the scene's.
+    // A piece smaller than the batch (a row of the sheet's width, in every layer) cannot be the
+    // sheet the batch joins: it is rubble. Without a bond model nothing is loose: every sphere is the scene's.
     const std::vector<std::uint32_t> piece = piece_sizes(particles_.size(), bonds_);
     const auto loose = [&](const std::size_t i) { return has_bonds() && piece[i] < batch.size(); };
     std::vector<std::pair<std::size_t, std::size_t>> loose_in_place; // (system particle, batch particle)
@@ -697,7 +697,8 @@ namespace floe::dem
   void
   System::archive_scene(StateArchive &archive)
   {
-    archive.same<std::uint64_t>(particles_.size() + n_dropped_particles() - n_added_, "the number of particles at the start");
+    archive.same<std::uint64_t>(particles_.size() + n_dropped_particles() + n_left_out_ + n_replaced_ - n_added_,
+                                "the number of particles at the start");
     archive.same<std::uint64_t>(n_bonds_initial_, "the number of bonds formed");
     archive.same<std::uint64_t>(materials_.n_materials(), "the number of materials");
     archive.same(materials_.contact_law(), "the contact law");

@@ -140,9 +140,10 @@ namespace floe::dem
     /// Where a sphere of the sheet takes the place, the batch's particle is left out, its id
     /// used up, its pairs refused (counted by n_particles_left_out()). Where only spheres of
     /// loose pieces take it (pieces, joined by intact bonds, of fewer particles than the batch, a
-    /// row of the sheet's width: rubble at the boundary, where the intact ice enters), the
-    /// batch's particle replaces them: they leave the system (counted by
-    /// n_particles_replaced()). Leaving it out instead left a hole that the next rows, unbonded
+    /// row of the sheet's width in every layer: rubble at the boundary, where the intact ice
+    /// enters), the batch's particle replaces those spheres: they leave the system (counted by
+    /// n_particles_replaced()), and a bond of theirs to the rest of their piece goes with them,
+    /// not counted as broken. Leaving it out instead left a hole that the next rows, unbonded
     /// round it, widened (the same back, a two-particle piece in the place of four fed ones:
     /// 144 fed particles left out in the next 0.6 s).
     void add_particles(const ParticleStore &batch, const std::vector<BondedPair> &pairs);

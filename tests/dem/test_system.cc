@@ -345,47 +345,89 @@ TEST(System, AParticleBehindAPlateIsPushedByItButNeverPulled)
 
 TEST(System, AnAddedParticleIsLeftOutOfTheSheetsPlaceAndReplacesALoosePiece)
 {
-  // A row of four bonded spheres at rest (ids 0 to 3: the sheet, a piece as large as the batch)
-  // and a bonded pair far off (ids 4, 5: a loose piece, smaller than the batch). A batch of four:
-  // one 5 % of the radii into sphere 0, one 0.5 % into it (within the named-bond limit of
-  // touching), one in the place of sphere 4 (not of 5), one far off. The first is left out (its
-  // id used up, its pair refused); sphere 4 leaves, replaced by the third, and 5 stays; the
-  // second goes in bonded to sphere 0.
+  // A row of four bonded spheres at rest (ids 0 to 3: the sheet, a piece as large as the batch),
+  // a bonded pair far off (ids 4, 5: a loose piece, smaller than the batch) and a bond-less
+  // sphere beside sphere 0 (id 6). A batch of four: one 5 % of the radii into sphere 0 (and into
+  // sphere 6), one 0.5 % into sphere 0 (within the named-bond limit of touching), one in the place
+  // of sphere 4 (not of 5), one far off. The first is left out (its id used up, its pair refused),
+  // and sphere 6 stays, nothing having replaced it; sphere 4 leaves, replaced by the third, and 5
+  // stays; the second goes in bonded to sphere 0. A checkpoint taken then restarts the run.
+  const Vec3 loose_piece(0.0, 0.0, 20 * radius), left_out(-0.95 * 2 * radius, 0.0, 0.0);
+  const auto make_system = [&] {
+    ParticleStore p;
+    for (int k = 0; k < 4; ++k)
+      p.add(Vec3(2 * k * radius, 0.0, 0.0), radius, density, 0);
+    p.add(loose_piece, radius, density, 0);
+    p.add(loose_piece + Vec3(2 * radius, 0.0, 0.0), radius, density, 0);
+    p.add(left_out + Vec3(0.0, 0.0, -0.95 * 2 * radius), radius, density, 0);
+    SystemParameters parameters;
+    parameters.time_step = 1e-6;
+    parameters.gravity   = Vec3::Zero();
+    parameters.domain    = DomainBox{Vec3(-1.0, -1.0, -1.0), Vec3(1.0, 1.0, 1.0)};
+    System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
+    system.add_bonds(ParallelBondParameters{});
+    system.initialize();
+    return system;
+  };
+  System system = make_system();
+  ASSERT_EQ(system.bonds().size(), 4u);
+  ParticleStore batch;
+  batch.add(left_out, radius, density, 0);                                   // id 7
+  batch.add(Vec3(0.0, 0.995 * 2 * radius, 0.0), radius, density, 0);         // id 8
+  batch.add(loose_piece - Vec3(0.1 * radius, 0.0, 0.0), radius, density, 0); // id 9
+  batch.add(Vec3(0.0, -10 * radius, 0.0), radius, density, 0);               // id 10
+  system.add_particles(batch, {{0, 7}, {0, 8}, {4, 9}});
+  EXPECT_EQ(system.particles().size(), 9u);
+  EXPECT_EQ(system.n_particles_added(), 4u);
+  EXPECT_EQ(system.n_particles_left_out(), 1u);
+  EXPECT_EQ(system.n_particles_replaced(), 1u);
+  EXPECT_EQ(system.particles().next_id(), 11u);
+  EXPECT_EQ(system.slot_of(4), invalid_slot);
+  EXPECT_EQ(system.slot_of(7), invalid_slot);
+  for (const std::uint32_t id : {0u, 1u, 2u, 3u, 5u, 6u, 8u, 9u, 10u})
+    ASSERT_NE(system.slot_of(id), invalid_slot) << id;
+  EXPECT_EQ(system.particles().position[system.slot_of(9)], loose_piece - Vec3(0.1 * radius, 0.0, 0.0));
+  EXPECT_EQ(system.n_bonds_added(), 1u);
+  EXPECT_EQ(system.n_bonds_refused(), 2u);
+  EXPECT_EQ(system.bonds().size(), 4u); // the sheet's three and the new one; the piece's went with 4
+  std::stringstream checkpoint;
+  system.save_state(checkpoint);
+  for (int n = 0; n < 10; ++n)
+    system.step(); // and the run goes on with them
+  EXPECT_EQ(system.n_dropped_particles(), 0u); // the replaced sphere is not counted as lost
+  EXPECT_EQ(system.particles().size() + system.n_dropped_particles() + system.n_particles_left_out() +
+              system.n_particles_replaced(),
+            7u + system.n_particles_added());
+
+  System restarted = make_system();
+  restarted.load_state(checkpoint);
+  for (int n = 0; n < 10; ++n)
+    restarted.step();
+  EXPECT_EQ(restarted.n_particles_replaced(), 1u);
+  ASSERT_EQ(restarted.particles().size(), system.particles().size());
+  for (const std::uint32_t id : {0u, 5u, 6u, 8u, 9u})
+    EXPECT_EQ(restarted.particles().position[restarted.slot_of(id)], system.particles().position[system.slot_of(id)])
+      << id;
+}
+
+TEST(System, WithoutABondModelAnAddedParticleIsLeftOutOfAnyTakenPlace)
+{
+  // No bonds, so no sphere is a loose piece of a sheet: each is the scene's, and a batch particle
+  // 5 % of the radii into one is left out rather than put in its place.
   ParticleStore p;
-  for (int k = 0; k < 4; ++k)
-    p.add(Vec3(2 * k * radius, 0.0, 0.0), radius, density, 0);
-  const Vec3 loose_piece(0.0, 0.0, 20 * radius);
-  p.add(loose_piece, radius, density, 0);
-  p.add(loose_piece + Vec3(2 * radius, 0.0, 0.0), radius, density, 0);
+  p.add(Vec3::Zero(), radius, density, 0);
   SystemParameters parameters;
   parameters.time_step = 1e-6;
   parameters.gravity   = Vec3::Zero();
   System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
-  system.add_bonds(ParallelBondParameters{});
   system.initialize();
-  ASSERT_EQ(system.bonds().size(), 4u);
   ParticleStore batch;
-  batch.add(Vec3(-0.95 * 2 * radius, 0.0, 0.0), radius, density, 0);             // id 6
-  batch.add(Vec3(0.0, 0.995 * 2 * radius, 0.0), radius, density, 0);            // id 7
-  batch.add(loose_piece - Vec3(0.1 * radius, 0.0, 0.0), radius, density, 0);    // id 8
-  batch.add(Vec3(0.0, -10 * radius, 0.0), radius, density, 0);                  // id 9
-  system.add_particles(batch, {{0, 6}, {0, 7}, {4, 8}});
-  EXPECT_EQ(system.particles().size(), 8u);
-  EXPECT_EQ(system.n_particles_added(), 4u);
+  batch.add(Vec3(0.95 * 2 * radius, 0.0, 0.0), radius, density, 0);
+  system.add_particles(batch, {});
+  EXPECT_EQ(system.particles().size(), 1u);
+  EXPECT_NE(system.slot_of(0), invalid_slot);
   EXPECT_EQ(system.n_particles_left_out(), 1u);
-  EXPECT_EQ(system.n_particles_replaced(), 1u);
-  EXPECT_EQ(system.particles().next_id(), 10u);
-  EXPECT_EQ(system.slot_of(4), invalid_slot);
-  EXPECT_EQ(system.slot_of(6), invalid_slot);
-  for (const std::uint32_t id : {0u, 1u, 2u, 3u, 5u, 7u, 8u, 9u})
-    ASSERT_NE(system.slot_of(id), invalid_slot) << id;
-  EXPECT_EQ(system.particles().position[system.slot_of(8)], loose_piece - Vec3(0.1 * radius, 0.0, 0.0));
-  EXPECT_EQ(system.n_bonds_added(), 1u);
-  EXPECT_EQ(system.n_bonds_refused(), 2u);
-  EXPECT_EQ(system.bonds().size(), 4u); // the sheet's three and the new one; the piece's went with 4
-  system.step(); // and the run goes on with them
-  EXPECT_EQ(system.particles().size(), 8u);
-  EXPECT_EQ(system.n_dropped_particles(), 0u); // the replaced sphere is not counted as lost
+  EXPECT_EQ(system.n_particles_replaced(), 0u);
 }
 
 TEST(System, AnUnstableRunNamesItsFirstNonFiniteParticleAndItsBonds)
