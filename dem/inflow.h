@@ -10,13 +10,14 @@
 // pitches with the sheet) or a row behind a plate continues where the row is now: past its back
 // particle by the row's last spacing, moving with it, instead of overlapping it (the plate's face
 // of each of its particles then lies where the particle goes in). The batch's particles are driven
-// (the pusher strip, prescribed, pushed or behind a plate); at each feed the driven particles that have crossed
-// the release line become free, so that the pusher strip stays at the boundary instead of
-// drifting with the sheet; and those that have lost every bond (broken off, rubble) become free
-// at the step their last bond broke: a bond-less particle still driven along the drift is a
-// plough of unbounded mass, which squeezes its neighbours out of the sheet (between two feeds,
-// 0.06 s, a loose pusher particle at the tip of the flexible cone's centre-line crack spun at
-// 68 rad/s and dived at 0.26 m/s, and the window's back broke up round it). A
+// (the pusher strip, prescribed, pushed or behind a plate); at each feed the driven particles
+// that have crossed the release line become free, so that the pusher strip stays at the
+// boundary instead of drifting with the sheet; and those that have lost every bond (broken off,
+// rubble) become free at the step their last bond broke: a bond-less particle still driven along
+// the drift is a plough of unbounded mass, which squeezes its neighbours out of the sheet
+// (between two feeds, 0.06 s, a loose pusher particle at the tip of the flexible cone's
+// centre-line crack spun at 68 rad/s and dived at 0.26 m/s, and the window's back broke up round
+// it). A
 // pushed row whose back particles are no longer a period apart (the back broken up) gets the
 // lattice's place, and the system bonds only the pairs within named_bond_strain_limit of
 // touching (System::add_particles()). Particles outside the held band across the drift (driven

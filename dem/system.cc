@@ -286,7 +286,8 @@ namespace floe::dem
         largest_radius = std::max(largest_radius, batch.radius[k]);
       }
     // A piece smaller than the batch (a row of the sheet's width, in every layer) cannot be the
-    // sheet the batch joins: it is rubble. Without a bond model nothing is loose: every sphere is the scene's.
+    // sheet the batch joins: it is rubble. Without a bond model nothing is loose: every sphere
+    // is the scene's.
     const std::vector<std::uint32_t> piece = piece_sizes(particles_.size(), bonds_);
     const auto loose = [&](const std::size_t i) { return has_bonds() && piece[i] < batch.size(); };
     std::vector<std::pair<std::size_t, std::size_t>> loose_in_place; // (system particle, batch particle)
@@ -420,7 +421,8 @@ namespace floe::dem
   }
 
   // A rebuild: broken bonds hand their pairs to the contact search, escaped particles (and
-  // those to drop) are dropped, the rest sorted by cell; bonds, histories and walls follow the new slots.
+  // those to drop) are dropped, the rest sorted by cell; bonds, histories and walls follow the
+  // new slots.
   void
   System::rebuild(const std::vector<bool> &drop)
   {

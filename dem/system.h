@@ -133,7 +133,8 @@ namespace floe::dem
     /// strain would leave bonds out. A pair with a particle no longer in the system, or whose
     /// spheres are not within named_bond_strain_limit of touching, is refused (counted by
     /// n_bonds_refused()). Their forces count from the next step. After initialize(); they
-    /// must be of the scene's materials. A particle of the batch whose place is taken (a sphere
+    /// must be of the scene's materials, and of a size the scene's time step allows (the step is
+    /// not checked again). A particle of the batch whose place is taken (a sphere
     /// there overlaps it by more than named_bond_strain_limit of the two radii) would, put in,
     /// fling both apart by the overlap's contact (a fed row at the flexible cone's window back,
     /// put 6 % of the radii into a piece the centre-line crack had let in, broke the back up).

@@ -37,10 +37,10 @@ namespace floe::dem
     /// point data velocity [m/s], angular_velocity [rad/s], radius [m], id, n_broken_bonds,
     /// material and motion (how it is driven: 0 free, 1 prescribed, 2 pushed along x, 3 behind a
     /// plate; dem::Motion); and one line cell per bond of @p bonds between its particles'
-    /// current positions, in the order of the store. Cell data bond_state: 0 intact, 1 broken in tension (+ bending),
-    /// 2 broken in shear (+ twist), and -1 on the particles' vertex cells, which are no bond
-    /// (threshold bond_state >= 0 to see only the bonds). Reads only first, second and state of
-    /// the bonds; their slots must be those of @p particles.
+    /// current positions, in the order of the store. Cell data bond_state: 0 intact, 1 broken in
+    /// tension (+ bending), 2 broken in shear (+ twist), and -1 on the particles' vertex cells,
+    /// which are no bond (threshold bond_state >= 0 to see only the bonds). Reads only first,
+    /// second and state of the bonds; their slots must be those of @p particles.
     void write_particles(double time, const ParticleStore &particles, const BondStore &bonds);
 
     /// Writes a triangle-mesh frame at @p time [s]: points @p vertices [m], one triangle cell per
