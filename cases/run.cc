@@ -2,6 +2,7 @@
 
 #include "cases/json_file.h"
 #include "cases/monitors/crack_series.h"
+#include "cases/monitors/refused_bond_series.h"
 #include "cases/monitors/force_series.h"
 #include "cases/monitors/load_analysis.h"
 #include "cases/monitors/penetration_check.h"
@@ -124,6 +125,8 @@ namespace floe::cases
     const LoadAnalysis &load_analysis = *load;
     monitors_.push_back(std::move(load));
     monitors_.push_back(std::make_unique<CrackSeries>(simulation_, folder, run.force_interval, run.frame_interval));
+    if (simulation_.inflow)
+      monitors_.push_back(std::make_unique<RefusedBondSeries>(simulation_, folder, run.force_interval));
     if (simulation_.structure)
       monitors_.push_back(std::make_unique<PenetrationCheck>(simulation_, cone, run.force_interval));
     if (simulation_.flexible_structure())

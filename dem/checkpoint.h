@@ -29,8 +29,9 @@ namespace floe::dem
     /// refused; 6: and the particle-steps; 7: the particles dropped counted by the domain's face
     /// 8: the coupling's interface account keeps each window's work; 9: the particles keep their
     /// plate's face, the time section the plates' speed; 10: and the fed particles left out;
-    /// 11: and the loose particles fed ones replaced
-    static constexpr std::uint32_t format_version = 11;
+    /// 11: and the loose particles fed ones replaced; 12: the bonds section lists the refused
+    /// pairs (the time section no longer counts them)
+    static constexpr std::uint32_t format_version = 12;
 
     /// An archive writing to @p out; writes the header at once.
     static StateArchive writer(std::ostream &out);

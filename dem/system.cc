@@ -256,20 +256,35 @@ namespace floe::dem
       {
         const std::uint32_t i = slot_of(a), j = slot_of(b);
         if (i == invalid_slot || j == invalid_slot)
-          continue;
+          {
+            refuse_missing_pair(a, b);
+            continue;
+          }
         // Not ParallelBondParameters::touches(), the set-up's criterion: a strained sheet's
         // pairs are apart by more than its formation gap, and some overlap.
-        const double sum_radii = particles_.radius[i] + particles_.radius[j];
-        const double distance  = (particles_.position[j] - particles_.position[i]).norm();
-        if (std::abs(distance - sum_radii) <= named_bond_strain_limit * sum_radii)
+        const double gap_strain =
+          (particles_.position[j] - particles_.position[i]).norm() / (particles_.radius[i] + particles_.radius[j]) - 1.0;
+        if (std::abs(gap_strain) <= named_bond_strain_limit)
           bonds_.add(i, j, particles_, bond_model_->parameters());
+        else
+          refused_bonds_.push_back({a, b, time_, 0.5 * (particles_.position[i] + particles_.position[j]), gap_strain});
       }
     n_bonds_added_ += bonds_.size() - n_before;
-    n_bonds_refused_ += pairs.size() - (bonds_.size() - n_before);
     std::vector<std::uint32_t> same_slots(particles_.size());
     std::iota(same_slots.begin(), same_slots.end(), 0u);
     bonds_.remap(same_slots);
     rebuild();
+  }
+
+  void
+  System::refuse_missing_pair(const std::uint32_t id_a, const std::uint32_t id_b)
+  {
+    const double        nan = std::numeric_limits<double>::quiet_NaN();
+    const std::uint32_t i = slot_of(id_a), j = slot_of(id_b);
+    const Vec3          at = i != invalid_slot ? particles_.position[i]
+                             : j != invalid_slot ? particles_.position[j]
+                                                 : Vec3(nan, nan, nan);
+    refused_bonds_.push_back({id_a, id_b, time_, at, nan});
   }
 
   System::PlacesTaken
@@ -671,7 +686,6 @@ namespace floe::dem
       archive(n_rebuilds_);
       archive(n_added_);
       archive(n_bonds_added_);
-      archive(n_bonds_refused_);
       archive(n_left_out_);
       archive(n_replaced_);
       archive(plate_speed_);
@@ -684,6 +698,7 @@ namespace floe::dem
     archive.section("bonds", [&] {
       bonds_.archive_state(archive);
       archive(broken_bonds_);
+      archive(refused_bonds_);
     });
     archive.section("neighbour list", [&] {
       neighbours_.archive_state(archive);

@@ -56,6 +56,21 @@ namespace floe::dem
     Vec3          velocity = Vec3::Zero(); ///< [m/s]
   };
 
+  /// A pair System::add_particles() was asked to bond and did not, for output: where the inflow
+  /// could not join a fed row to the ice.
+  struct RefusedBond
+  {
+    std::uint32_t particle_id_a = 0; ///< permanent ids of the two particles
+    std::uint32_t particle_id_b = 0;
+    double        time          = 0.0; ///< [s]
+    /// The pair's midpoint, or the position of the one particle in the system where the other
+    /// is not (left out, or gone); NaN where neither is [m].
+    Vec3   position   = Vec3::Zero();
+    /// distance / (R_a + R_b) - 1: positive apart, negative overlapping; NaN where a particle
+    /// is not in the system [-].
+    double gap_strain = 0.0;
+  };
+
   /// Scene-level settings of the integration (SI units).
   struct SystemParameters
   {
@@ -132,7 +147,7 @@ namespace floe::dem
     /// rather than found by the formation gap: a running sheet is strained, and a gap of its
     /// strain would leave bonds out. A pair with a particle no longer in the system, or whose
     /// spheres are not within named_bond_strain_limit of touching, is refused (counted by
-    /// n_bonds_refused()). Their forces count from the next step. After initialize(); they
+    /// n_bonds_refused(), listed by refused_bonds()). Their forces count from the next step. After initialize(); they
     /// must be of the scene's materials, and of a size the scene's time step allows (the step is
     /// not checked again). A particle of the batch whose place is taken (a sphere
     /// there overlaps it by more than named_bond_strain_limit of the two radii) would, put in,
@@ -187,7 +202,9 @@ namespace floe::dem
     std::size_t   n_particles_replaced() const { return n_replaced_; }
     std::size_t   n_bonds_added() const { return n_bonds_added_; }     ///< by add_particles()
     /// Pairs add_particles() was asked to bond and did not: a particle gone, or not touching.
-    std::size_t   n_bonds_refused() const { return n_bonds_refused_; }
+    std::size_t   n_bonds_refused() const { return refused_bonds_.size(); }
+    /// Those pairs, in the order they were refused.
+    const std::vector<RefusedBond> &refused_bonds() const { return refused_bonds_; }
     bool          has_bonds() const { return bond_model_.has_value(); }
 
     Energy energy() const;
@@ -232,6 +249,8 @@ namespace floe::dem
     template <class Law>
     void add_slab_forces(const SlotRange &slab, const LawTable<Law> &contact,
                          std::vector<BrokenBond> &newly_broken);
+    /// Records the pair (permanent ids) as refused, one of its particles not in the system.
+    void refuse_missing_pair(std::uint32_t id_a, std::uint32_t id_b);
     /// Bonds the touching pairs of the neighbour list (at set-up).
     void form_bonds();
 
@@ -242,6 +261,7 @@ namespace floe::dem
     std::optional<ParallelBondModel> bond_model_;
     std::vector<BrokenBond>          broken_bonds_;
     std::vector<std::vector<BrokenBond>> broken_per_slab_;
+    std::vector<RefusedBond>         refused_bonds_;
     NeighbourList                    neighbours_;
     std::vector<Wall>                walls_;
     std::optional<WaterParameters>   water_;
@@ -264,7 +284,6 @@ namespace floe::dem
     std::size_t   n_bonds_initial_ = 0;
     std::size_t   n_added_ = 0;
     std::size_t   n_bonds_added_ = 0;
-    std::size_t   n_bonds_refused_ = 0;
     std::size_t   n_left_out_ = 0;
     std::size_t   n_replaced_ = 0;
     bool          initialized_ = false;

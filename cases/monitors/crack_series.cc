@@ -8,28 +8,30 @@ namespace floe::cases
   {
     const std::vector<std::string> columns{"t_s", "x_m", "y_m", "z_m", "mode", "particle_a", "particle_b"};
 
-    const char *
-    mode_name(const dem::BondState mode)
+    ListRows<dem::BrokenBond>::Cells
+    cells(const dem::BrokenBond &c)
     {
-      return mode == dem::BondState::broken_shear ? "shear" : "tension";
+      return {c.time, c.position.x(), c.position.y(), c.position.z(),
+              c.mode == dem::BondState::broken_shear ? "shear" : "tension", static_cast<double>(c.particle_id_a),
+              static_cast<double>(c.particle_id_b)};
     }
   } // namespace
 
   CrackSeries::CrackSeries(const Simulation &simulation, const std::filesystem::path &folder,
                            const double row_interval, const double frame_interval)
     : simulation_(simulation)
-    , path_((folder / "cracks.csv").string())
     , row_times_(row_interval, row_interval, simulation.system->time_step())
     , frame_times_(frame_interval, frame_interval, simulation.system->time_step())
+    , rows_(folder / "cracks.csv", columns, cells)
     , frames_(folder, "cracks")
   {}
 
   void
   CrackSeries::start()
   {
-    rows_.emplace(path_, columns);
-    write_new_rows();
     const dem::System &system = *simulation_.system;
+    rows_.start();
+    rows_.write_new(system.broken_bonds());
     frames_.write_cracks(system.time(), system.broken_bonds());
   }
 
@@ -38,54 +40,35 @@ namespace floe::cases
   {
     const dem::System &system = *simulation_.system;
     if (row_times_.due(system.time()))
-      write_new_rows();
+      rows_.write_new(system.broken_bonds());
     if (frame_times_.due(system.time()))
       frames_.write_cracks(system.time(), system.broken_bonds());
   }
 
   void
-  CrackSeries::write_new_rows()
-  {
-    const std::vector<dem::BrokenBond> &cracks = simulation_.system->broken_bonds();
-    for (std::size_t k = rows_->n_rows(); k < cracks.size(); ++k)
-      {
-        const dem::BrokenBond &c = cracks[k];
-        rows_->write_cells({c.time, c.position.x(), c.position.y(), c.position.z(), mode_name(c.mode),
-                            static_cast<double>(c.particle_id_a), static_cast<double>(c.particle_id_b)});
-      }
-  }
-
-  void
   CrackSeries::archive_state(dem::StateArchive &archive)
   {
-    std::size_t rows = rows_ ? rows_->n_rows() : 0;
-    archive(rows);
+    rows_.archive_state(archive);
     row_times_.archive_state(archive);
     frame_times_.archive_state(archive);
     std::vector<std::pair<double, std::string>> frames = frames_.frames();
     archive_frames(archive, frames);
-    if (!archive.reading())
-      return;
-    rows_.emplace(dem::TimeSeriesWriter::resume(path_, columns, rows));
-    frames_.resume(frames);
+    if (archive.reading())
+      frames_.resume(frames);
   }
 
   void
   CrackSeries::flush()
   {
-    if (rows_)
-      rows_->flush();
+    rows_.flush();
   }
 
   void
   CrackSeries::finish(nlohmann::ordered_json &summary)
   {
-    if (rows_)
-      {
-        write_new_rows();
-        rows_->flush();
-      }
     const dem::System &system = *simulation_.system;
+    rows_.write_new(system.broken_bonds());
+    rows_.flush();
     if (run_done(summary) && !frame_times_.at_last(system.time()))
       frames_.write_cracks(system.time(), system.broken_bonds());
     std::size_t n_shear = 0;

@@ -11,13 +11,11 @@
 // to the rows the checkpoint counted and goes on to the same file. It records; it does not analyse
 // (no crack paths, lengths or floe sizes).
 #include "cases/monitor.h"
+#include "cases/monitors/list_rows.h"
 #include "cases/simulation.h"
-#include "dem/output/time_series_writer.h"
 #include "dem/output/vtk_writer.h"
 
 #include <filesystem>
-#include <optional>
-#include <string>
 
 namespace floe::cases
 {
@@ -38,13 +36,9 @@ namespace floe::cases
     void finish(nlohmann::ordered_json &summary) override;
 
   private:
-    /// Appends the cracks after those already in cracks.csv.
-    void write_new_rows();
-
-    const Simulation                    &simulation_;
-    std::string                          path_;
-    SampleTimes                          row_times_, frame_times_;
-    std::optional<dem::TimeSeriesWriter> rows_; ///< one row per crack written so far
-    dem::VtkSeriesWriter                 frames_;
+    const Simulation          &simulation_;
+    SampleTimes                row_times_, frame_times_;
+    ListRows<dem::BrokenBond>  rows_; ///< one row per crack
+    dem::VtkSeriesWriter       frames_;
   };
 } // namespace floe::cases

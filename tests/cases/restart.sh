@@ -28,7 +28,7 @@ else
   # The rigid run is fast: long enough that the kill after its first checkpoint comes mid-run.
   settings+=(--set "Structure/rigid velocity=-0.05, 0, 0" --set "Run/end time=0.2"
              --set "Ice/window length=0.15" --set "Ice/side boundary=walls")
-  files=(forces.csv cracks.csv "${analysis[@]}")
+  files=(forces.csv cracks.csv refused_bonds.csv "${analysis[@]}")
 fi
 
 "$floe" run "$scene" "${settings[@]}" -o "$work/whole" > /dev/null || { echo "the uninterrupted run failed"; exit 1; }

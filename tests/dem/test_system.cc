@@ -351,7 +351,9 @@ TEST(System, AnAddedParticleIsLeftOutOfTheSheetsPlaceAndReplacesALoosePiece)
   // sphere 6), one 0.5 % into sphere 0 (within the named-bond limit of touching), one in the place
   // of sphere 4 (not of 5), one far off. The first is left out (its id used up, its pair refused),
   // and sphere 6 stays, nothing having replaced it; sphere 4 leaves, replaced by the third, and 5
-  // stays; the second goes in bonded to sphere 0. A checkpoint taken then restarts the run.
+  // stays; the second goes in bonded to sphere 0. The pairs named with the first and with sphere
+  // 4 are refused as missing a particle, and one of sphere 1 with the far one as apart; the record
+  // says which, where and how far. A checkpoint taken then restarts the run.
   const Vec3 loose_piece(0.0, 0.0, 20 * radius), left_out(-0.95 * 2 * radius, 0.0, 0.0);
   const auto make_system = [&] {
     ParticleStore p;
@@ -376,7 +378,7 @@ TEST(System, AnAddedParticleIsLeftOutOfTheSheetsPlaceAndReplacesALoosePiece)
   batch.add(Vec3(0.0, 0.995 * 2 * radius, 0.0), radius, density, 0);         // id 8
   batch.add(loose_piece - Vec3(0.1 * radius, 0.0, 0.0), radius, density, 0); // id 9
   batch.add(Vec3(0.0, -10 * radius, 0.0), radius, density, 0);               // id 10
-  system.add_particles(batch, {{0, 7}, {0, 8}, {4, 9}});
+  system.add_particles(batch, {{0, 7}, {0, 8}, {4, 9}, {1, 10}});
   EXPECT_EQ(system.particles().size(), 9u);
   EXPECT_EQ(system.n_particles_added(), 4u);
   EXPECT_EQ(system.n_particles_left_out(), 1u);
@@ -388,8 +390,22 @@ TEST(System, AnAddedParticleIsLeftOutOfTheSheetsPlaceAndReplacesALoosePiece)
     ASSERT_NE(system.slot_of(id), invalid_slot) << id;
   EXPECT_EQ(system.particles().position[system.slot_of(9)], loose_piece - Vec3(0.1 * radius, 0.0, 0.0));
   EXPECT_EQ(system.n_bonds_added(), 1u);
-  EXPECT_EQ(system.n_bonds_refused(), 2u);
+  EXPECT_EQ(system.n_bonds_refused(), 3u);
   EXPECT_EQ(system.bonds().size(), 4u); // the sheet's three and the new one; the piece's went with 4
+  const std::vector<RefusedBond> &refused = system.refused_bonds();
+  ASSERT_EQ(refused.size(), 3u);
+  const auto position_of = [&](const std::uint32_t id) { return system.particles().position[system.slot_of(id)]; };
+  EXPECT_EQ(refused[0].particle_id_b, 7u);
+  EXPECT_TRUE(std::isnan(refused[0].gap_strain));
+  EXPECT_EQ(refused[0].position, position_of(0)); // where the particle there is
+  EXPECT_EQ(refused[1].particle_id_a, 4u);
+  EXPECT_EQ(refused[1].position, position_of(9));
+  EXPECT_EQ(refused[2].particle_id_a, 1u);
+  EXPECT_EQ(refused[2].particle_id_b, 10u);
+  EXPECT_NEAR(refused[2].gap_strain, std::sqrt(1.0 + 25.0) - 1.0, 1e-12); // (2, -10) radii apart
+  EXPECT_EQ(refused[2].position, 0.5 * (position_of(1) + position_of(10)));
+  for (const RefusedBond &r : refused)
+    EXPECT_EQ(r.time, system.time());
   std::stringstream checkpoint;
   system.save_state(checkpoint);
   for (int n = 0; n < 10; ++n)
@@ -404,6 +420,8 @@ TEST(System, AnAddedParticleIsLeftOutOfTheSheetsPlaceAndReplacesALoosePiece)
   for (int n = 0; n < 10; ++n)
     restarted.step();
   EXPECT_EQ(restarted.n_particles_replaced(), 1u);
+  ASSERT_EQ(restarted.refused_bonds().size(), 3u);
+  EXPECT_EQ(restarted.refused_bonds()[2].gap_strain, system.refused_bonds()[2].gap_strain);
   ASSERT_EQ(restarted.particles().size(), system.particles().size());
   for (const std::uint32_t id : {0u, 5u, 6u, 8u, 9u})
     EXPECT_EQ(restarted.particles().position[restarted.slot_of(id)], system.particles().position[system.slot_of(id)])
