@@ -1,5 +1,5 @@
 #pragma once
-// What the run loop samples after every step: the force, response and crack series, the load
+// What the run loop samples after every step: the force, response, crack and refused-bond series, the load
 // analysis, the VTK frames, the checkpoints, the progress lines, the particle-through-the-cone
 // check. Each is a small class behind this one interface, in this call order:
 //   start()                    once, at t = 0 of a new run (not after a restart)

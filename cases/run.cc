@@ -2,11 +2,11 @@
 
 #include "cases/json_file.h"
 #include "cases/monitors/crack_series.h"
-#include "cases/monitors/refused_bond_series.h"
 #include "cases/monitors/force_series.h"
 #include "cases/monitors/load_analysis.h"
 #include "cases/monitors/penetration_check.h"
 #include "cases/monitors/progress.h"
+#include "cases/monitors/refused_bond_series.h"
 #include "cases/monitors/response_analysis.h"
 #include "cases/monitors/response_series.h"
 #include "cases/monitors/run_summary.h"

@@ -257,17 +257,18 @@ namespace floe::dem
         const std::uint32_t i = slot_of(a), j = slot_of(b);
         if (i == invalid_slot || j == invalid_slot)
           {
-            refuse_missing_pair(a, b);
+            refuse_missing_pair(a, b, i, j);
             continue;
           }
         // Not ParallelBondParameters::touches(), the set-up's criterion: a strained sheet's
         // pairs are apart by more than its formation gap, and some overlap.
-        const double gap_strain =
-          (particles_.position[j] - particles_.position[i]).norm() / (particles_.radius[i] + particles_.radius[j]) - 1.0;
-        if (std::abs(gap_strain) <= named_bond_strain_limit)
+        const double sum_radii = particles_.radius[i] + particles_.radius[j];
+        const double distance  = (particles_.position[j] - particles_.position[i]).norm();
+        if (std::abs(distance - sum_radii) <= named_bond_strain_limit * sum_radii)
           bonds_.add(i, j, particles_, bond_model_->parameters());
         else
-          refused_bonds_.push_back({a, b, time_, 0.5 * (particles_.position[i] + particles_.position[j]), gap_strain});
+          refused_bonds_.push_back(
+            {a, b, time_, 0.5 * (particles_.position[i] + particles_.position[j]), distance / sum_radii - 1.0});
       }
     n_bonds_added_ += bonds_.size() - n_before;
     std::vector<std::uint32_t> same_slots(particles_.size());
@@ -277,11 +278,11 @@ namespace floe::dem
   }
 
   void
-  System::refuse_missing_pair(const std::uint32_t id_a, const std::uint32_t id_b)
+  System::refuse_missing_pair(const std::uint32_t id_a, const std::uint32_t id_b, const std::uint32_t i,
+                              const std::uint32_t j)
   {
-    const double        nan = std::numeric_limits<double>::quiet_NaN();
-    const std::uint32_t i = slot_of(id_a), j = slot_of(id_b);
-    const Vec3          at = i != invalid_slot ? particles_.position[i]
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const Vec3   at  = i != invalid_slot ? particles_.position[i]
                              : j != invalid_slot ? particles_.position[j]
                                                  : Vec3(nan, nan, nan);
     refused_bonds_.push_back({id_a, id_b, time_, at, nan});

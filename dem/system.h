@@ -211,7 +211,7 @@ namespace floe::dem
     /// Heap bytes of particles, bonds and the neighbour list.
     std::size_t memory_bytes() const;
 
-    /// Writes everything that evolves (time, counters, particles, bonds, broken bonds, the
+    /// Writes everything that evolves (time, counters, particles, bonds, broken bonds and refused pairs, the
     /// neighbour list and what decides its next rebuild, point loads, walls) to @p out, in the
     /// binary format of dem/checkpoint.h. After initialize().
     void save_state(std::ostream &out) const;
@@ -249,8 +249,9 @@ namespace floe::dem
     template <class Law>
     void add_slab_forces(const SlotRange &slab, const LawTable<Law> &contact,
                          std::vector<BrokenBond> &newly_broken);
-    /// Records the pair (permanent ids) as refused, one of its particles not in the system.
-    void refuse_missing_pair(std::uint32_t id_a, std::uint32_t id_b);
+    /// Records the pair (permanent ids @p id_a, @p id_b; slots @p i, @p j, one or both
+    /// invalid_slot) as refused, a particle not in the system.
+    void refuse_missing_pair(std::uint32_t id_a, std::uint32_t id_b, std::uint32_t i, std::uint32_t j);
     /// Bonds the touching pairs of the neighbour list (at set-up).
     void form_bonds();
 

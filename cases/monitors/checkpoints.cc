@@ -10,8 +10,9 @@ namespace floe::cases
   {
     /// Bumped whenever what the run section holds changes (1: the monitors' states, floe 0.3;
     /// 2: the load analysis's; 3: the crack series; 4: the response analysis; 5: the coupling's
-    /// exchange and implicit iterations, in the coupling section that follows).
-    constexpr std::uint32_t run_section_layout = 5;
+    /// exchange and implicit iterations, in the coupling section that follows; 6: the refused-bond
+    /// series, with an inflow).
+    constexpr std::uint32_t run_section_layout = 6;
   } // namespace
 
   Checkpoints::Checkpoints(Simulation &simulation, const std::filesystem::path &folder, const double interval,

@@ -1,6 +1,6 @@
 #!/bin/bash
 # A run killed (SIGTERM) and restarted from its checkpoint ends as the uninterrupted run: the same
-# force, response and crack series, byte for byte, every row once, the same load and response
+# force, response, crack (and with the inflow, refused-bond) series, byte for byte, every row once, the same load and response
 # analyses (statistics, spectra, breaking events, profiles, lock-in) and the same summary counts.
 # The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
 # 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
@@ -76,5 +76,5 @@ jq -e '(.time_split_s | add) <= .wall_seconds + 0.5' "$work/killed/summary.json"
 rows=$(($(wc -l < "$work/whole/forces.csv") - 1))
 broken="bonds broken: $(jq .bonds_broken "$work/whole/summary.json")"
 cracks=$(($(wc -l < "$work/whole/cracks.csv") - 1))
-echo "forces.csv: $rows rows identical; cracks.csv: $cracks rows identical; $broken; particles fed: $(jq .particles_fed "$work/whole/summary.json")"
+echo "forces.csv: $rows rows identical; cracks.csv: $cracks rows identical; $broken; particles fed: $(jq .particles_fed "$work/whole/summary.json"), bonds refused: $(jq .bonds_refused "$work/whole/summary.json")"
 exit $failed
