@@ -7,6 +7,8 @@
 // tau_max L / (G v).
 #include "cases/monitors/crack_series.h"
 
+#include "tests/cases/csv_rows.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -37,22 +39,6 @@ namespace
     nlohmann::ordered_json                 summary;
     std::size_t                            n_frames = 0;
   };
-
-  std::vector<std::vector<std::string>>
-  read_csv(const std::filesystem::path &path)
-  {
-    std::ifstream                         file(path);
-    std::vector<std::vector<std::string>> rows;
-    for (std::string line; std::getline(file, line);)
-      {
-        std::istringstream       fields(line);
-        std::vector<std::string> row;
-        for (std::string field; std::getline(fields, field, ',');)
-          row.push_back(field);
-        rows.push_back(row);
-      }
-    return rows;
-  }
 
   /// The bond between sphere 0 (held at the origin) and sphere 1 (at x = 2 R, moving at
   /// @p velocity) until @p end_time [s], with the crack series sampling every step; the bond's
@@ -94,7 +80,7 @@ namespace
         }
       cracks.finish(result.summary);
     }
-    result.rows = read_csv(folder / "cracks.csv");
+    result.rows = test::csv_rows(folder / "cracks.csv");
     if (!simulation.system->broken_bonds().empty())
       result.crack = simulation.system->broken_bonds().front();
     std::ifstream pvd(folder / "cracks.pvd");

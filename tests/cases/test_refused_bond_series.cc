@@ -6,6 +6,8 @@
 // to be bonded, apart, overlapping and missing.
 #include "cases/monitors/refused_bond_series.h"
 
+#include "tests/cases/csv_rows.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,22 +25,6 @@ namespace
 {
   constexpr double radius  = 0.01;  // R [m]
   constexpr double density = 900.0; // [kg/m^3]
-
-  std::vector<std::vector<std::string>>
-  read_csv(const std::filesystem::path &path)
-  {
-    std::ifstream                         file(path);
-    std::vector<std::vector<std::string>> rows;
-    for (std::string line; std::getline(file, line);)
-      {
-        std::istringstream       fields(line);
-        std::vector<std::string> row;
-        for (std::string field; std::getline(fields, field, ',');)
-          row.push_back(field);
-        rows.push_back(row);
-      }
-    return rows;
-  }
 
   /// Spheres 0 and 1 bonded along x, touching, at rest, without gravity.
   cases::Simulation
@@ -100,16 +86,16 @@ TEST(RefusedBondSeries, EachRefusedPairIsARowOnceThroughARestart)
     system.step();
   system.add_particles(batch_of({dem::Vec3(0.0, -10.0 * radius, 0.0)}), {{0, 5}});
   series.finish(summary);
-  ASSERT_EQ(read_csv(folder / "refused_bonds.csv").size(), 5u);
+  ASSERT_EQ(test::csv_rows(folder / "refused_bonds.csv").size(), 5u);
 
   cases::RefusedBondSeries restarted(simulation, folder, 1.0);
   {
     dem::StateArchive archive = dem::StateArchive::reader(checkpoint);
     archive.section("series", [&] { restarted.archive_state(archive); });
   }
-  EXPECT_EQ(read_csv(folder / "refused_bonds.csv").size(), 4u) << "cut back to the checkpoint's three rows";
+  EXPECT_EQ(test::csv_rows(folder / "refused_bonds.csv").size(), 4u) << "cut back to the checkpoint's three rows";
   restarted.finish(summary);
-  const std::vector<std::vector<std::string>> rows = read_csv(folder / "refused_bonds.csv");
+  const std::vector<std::vector<std::string>> rows = test::csv_rows(folder / "refused_bonds.csv");
   std::filesystem::remove_all(folder);
 
   ASSERT_EQ(rows.size(), 5u) << "a header and the four pairs refused, each once";
