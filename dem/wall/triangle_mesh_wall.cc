@@ -266,7 +266,6 @@ namespace floe::dem
     loaded_triangles_.reserve(triangles_.size());
     vertex_loads_.assign(vertices_.size(), Vec3::Zero());
     build_features();
-    update_triangle_areas();
   }
 
   void
@@ -362,16 +361,16 @@ namespace floe::dem
     });
   }
 
-  void
-  TriangleMeshWall::update_triangle_areas()
+  std::vector<double>
+  TriangleMeshWall::triangle_areas() const
   {
-    triangle_areas_.resize(triangles_.size());
+    std::vector<double> areas(triangles_.size());
     for (std::size_t t = 0; t < triangles_.size(); ++t)
       {
         const Vec3 &a = vertices_[triangles_[t][0]];
-        triangle_areas_[t] =
-          0.5 * (vertices_[triangles_[t][1]] - a).cross(vertices_[triangles_[t][2]] - a).norm();
+        areas[t]      = 0.5 * (vertices_[triangles_[t][1]] - a).cross(vertices_[triangles_[t][2]] - a).norm();
       }
+    return areas;
   }
 
   void
@@ -667,7 +666,6 @@ namespace floe::dem
   {
     for (std::size_t v = 0; v < vertices_.size(); ++v)
       vertices_[v] += vertex_velocities_[v] * dt;
-    update_triangle_areas();
   }
 
   // Only this step's contacts are stored: add_forces() begins by making them the previous ones,
@@ -693,7 +691,6 @@ namespace floe::dem
       {
         previous_contacts_.resize(contacts_.size());
         n_previous_contacts_.assign(n_contacts_.size(), 0);
-        update_triangle_areas();
         // the loads again from the contacts (the same sums in the same order), which lists the
         // loaded triangles
         std::fill(triangle_forces_.begin(), triangle_forces_.end(), Vec3::Zero());
@@ -714,6 +711,5 @@ namespace floe::dem
                        std::to_string(vertices_.size()) + " vertices");
     vertices_          = positions;
     vertex_velocities_ = velocities;
-    update_triangle_areas();
   }
 } // namespace floe::dem

@@ -112,7 +112,8 @@ namespace floe::dem
     const std::vector<Vec3>     &vertices() const { return vertices_; }                 ///< [m]
     const std::vector<Vec3>     &vertex_velocities() const { return vertex_velocities_; } ///< [m/s]
     const std::vector<Triangle> &triangles() const { return triangles_; }
-    const std::vector<double>   &triangle_areas() const { return triangle_areas_; }     ///< [m^2]
+    /// Each triangle's area where the vertices are now [m^2], computed on each call (no step needs it).
+    std::vector<double>          triangle_areas() const;
     /// Force of the particles on each triangle in the last add_forces() [N], an edge or vertex
     /// contact shared among its triangles (see the class comment); they sum to total_force().
     const std::vector<Vec3>     &triangle_forces() const { return triangle_forces_; }
@@ -152,7 +153,6 @@ namespace floe::dem
     static void check(const TriangleMeshWallParameters &parameters);
     void build_features();
     void build_feature_triangles();
-    void update_triangle_areas();
     Contact nearest_contact(const Vec3 &centre, std::uint32_t triangle) const;
     std::size_t find_touching(std::size_t k, const Vec3 &centre, double radius);
     std::size_t keep_genuine(std::size_t begin, std::size_t n_raw, const Vec3 &centre);
@@ -172,7 +172,6 @@ namespace floe::dem
     std::vector<Triangle>                 triangles_;
     std::vector<Vec3>                     vertex_velocities_;
     std::vector<Vec3>                     vertices_at_update_;
-    std::vector<double>                   triangle_areas_;
     std::vector<Vec3>                     triangle_forces_;
     std::vector<std::uint32_t>            loaded_triangles_;
     std::vector<std::uint8_t>             triangle_loaded_; ///< 1 where in loaded_triangles_
