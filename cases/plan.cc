@@ -79,8 +79,10 @@ namespace floe::cases
             std::printf(", %zu degrees of freedom, %zu modes kept", cost.fe_dofs, cost.dofs);
           else
             std::printf(", %zu degrees of freedom", cost.fe_dofs);
-          std::printf(", exchange every %u DEM steps\nnatural frequencies [Hz]%s:", simulation.loop->steps_per_exchange(),
-                      in_air == in_water ? "" : " in water");
+          std::printf(", exchange every %u DEM steps", simulation.loop->steps_per_exchange());
+          if (simulation.loop->structure_substeps() > 1)
+            std::printf(" in %u structural steps", simulation.loop->structure_substeps());
+          std::printf("\nnatural frequencies [Hz]%s:", in_air == in_water ? "" : " in water");
           for (const double f : in_water)
             std::printf(" %.4g", f);
           if (in_air != in_water)
@@ -242,7 +244,8 @@ namespace floe::cases
                 n / system.time_step() / speed);
     if (const double step = measured_structure_step(simulation); step > 0.0)
       {
-        const double structure_steps = std::ceil(steps / simulation.loop->steps_per_exchange());
+        const double structure_steps =
+          std::ceil(steps / simulation.loop->steps_per_exchange()) * simulation.loop->structure_substeps();
         std::printf("and about %.0f s for the structure: %.0f steps of %.3g ms measured here (the mapping of loads "
                     "and motion not counted); about %.0f s in all\n",
                     structure_steps * step, structure_steps, 1e3 * step, work.total / speed + structure_steps * step);

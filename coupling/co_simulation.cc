@@ -40,6 +40,14 @@ namespace floe::coupling
           velocity[v]     = motion.segment<3>(3 * (n + v)) / window;
         }
     }
+
+    /// @p motion, packed, at the end of each of @p substeps: the series an implicit window's
+    /// unknown is when the surface does not move.
+    Eigen::VectorXd
+    repeated(const Eigen::VectorXd &motion, const unsigned int substeps)
+    {
+      return motion.replicate(substeps, 1);
+    }
   } // namespace
 
   CoSimulation::CoSimulation(dem::System &system, const std::size_t wall_index, structure::Structure *structure,
@@ -58,18 +66,18 @@ namespace floe::coupling
                              std::to_string(structure->surface_vertices().size()));
     if (!structure_)
       return;
-    structure_->set_time_step(parameters_.steps_per_exchange * system.time_step());
+    structure_->set_time_step(parameters_.steps_per_structure_step() * system.time_step());
     stability_ = assess_coupling_stability(system, wall(), *structure_);
     if (parameters_.refuse_beyond_stability_bound)
-      stability_.check(parameters_.steps_per_exchange, implicit());
-    map_.emplace(wall().vertices());
+      stability_.check(parameters_.steps_per_exchange, implicit(), parameters_.structure_substeps);
+    map_.emplace(wall().vertices(), parameters_.structure_substeps);
     structure_->surface_motion(displacement_, velocity_);
     if (implicit())
       map_->begin_window_at(displacement_, velocity_);
     else
       {
         map_->begin_window(displacement_, velocity_);
-        advance_structure(map_->window_mean_load(1)); // the first window's motion, under no load yet
+        advance_structure(map_->window_mean_loads(1).front()); // the first window's motion, under no load yet
       }
   }
 
@@ -109,7 +117,7 @@ namespace floe::coupling
     if (implicit())
       end_implicit_window();
     else
-      advance_structure(map_->window_mean_load(parameters_.steps_per_exchange));
+      advance_structure(map_->window_mean_loads(parameters_.steps_per_exchange).front());
   }
 
   void
@@ -126,7 +134,7 @@ namespace floe::coupling
       dem_step();
     }
     TimerOutput::Scope scope(timer_, "mapping");
-    map_->add_loads(wall().vertex_loads());
+    map_->add_loads(wall().vertex_loads(), step_in_window_ / parameters_.steps_per_structure_step());
     account_.add_step(wall().vertex_loads(), velocities_, system_.time_step());
   }
 
@@ -154,25 +162,44 @@ namespace floe::coupling
   }
 
   Eigen::VectorXd
-  CoSimulation::answer_to(const std::vector<dem::Vec3> &load, const std::vector<double> &start)
+  CoSimulation::answer_to(const std::vector<std::vector<dem::Vec3>> &loads, const std::vector<double> &start)
   {
-    {
-      TimerOutput::Scope scope(timer_, "structure");
-      structure_->advance(load);
-    }
+    const std::size_t one = 6 * wall().vertices().size();
+    Eigen::VectorXd   answer(one * loads.size());
+    for (std::size_t j = 0; j < loads.size(); ++j)
+      {
+        {
+          TimerOutput::Scope scope(timer_, "structure");
+          structure_->advance(loads[j]);
+        }
+        TimerOutput::Scope scope(timer_, "mapping");
+        structure_->surface_motion(displacement_, velocity_);
+        answer.segment(j * one, one) = pack(displacement_, velocity_, structure_->time_step());
+      }
     TimerOutput::Scope scope(timer_, "mapping");
-    structure_->surface_motion(displacement_, velocity_);
     answered_state_ = structure_->state();
     structure_->restore(start);
-    return pack(displacement_, velocity_, structure_->time_step());
+    return answer;
   }
 
-  // The fixed point of one window: the guess x~ of the surface's motion at the window's end the
-  // DEM runs against, and the structure's answer x under the window's mean load. The first guess
-  // is the explicit exchange's (the structure under the last window's load); the residual is
-  // judged against the surface's motion over the window (x less its start). A window not
-  // converged in the iterations allowed takes the guess with the smallest residual; the
-  // structure's answer to it is kept for the window's end.
+  void
+  CoSimulation::set_guess(const Eigen::VectorXd &guess)
+  {
+    const std::size_t one = 6 * wall().vertices().size();
+    for (unsigned int j = 0; j < parameters_.structure_substeps; ++j)
+      {
+        unpack(guess.segment(j * one, one), structure_->time_step(), displacement_, velocity_);
+        map_->set_substep_end(j, displacement_, velocity_);
+      }
+  }
+
+  // The fixed point of one window: the guess x~ of the surface's motion at the end of each of
+  // its substeps (one: at the window's end) the DEM runs against, and the structure's answer x,
+  // substep by substep under each one's mean load. The first guess is the explicit exchange's
+  // (the structure under the last substep's load); the residual is judged against the surface's
+  // motion over the window (x less its start). A window not converged in the iterations allowed
+  // takes the guess with the smallest residual; the structure's answer to it is kept for the
+  // window's end.
   void
   CoSimulation::iterate_window(const DemStep &dem_step)
   {
@@ -197,16 +224,18 @@ namespace floe::coupling
              std::to_string(parameters_.implicit_initial_relaxation) + ") or 'Coupling/steps per exchange' (now " +
              std::to_string(n) + ")";
     };
-    const double          window   = structure_->time_step();
-    const Eigen::VectorXd at_start = pack(map_->start_displacement(), map_->start_velocity(), window);
-    Eigen::VectorXd guess = answer_to(map_->last_mean_load(), start), best = guess;
+    const unsigned int    substeps = parameters_.structure_substeps, substep_steps = n / substeps;
+    const Eigen::VectorXd at_start =
+      repeated(pack(map_->start_displacement(), map_->start_velocity(), structure_->time_step()), substeps);
+    Eigen::VectorXd guess =
+                      answer_to(std::vector<std::vector<dem::Vec3>>(substeps, map_->last_mean_load()), start),
+                    best = guess;
     double          best_residual = HUGE_VAL;
     relaxation_.begin_window();
     unsigned int iteration = 0;
     while (true)
       {
-        unpack(guess, window, displacement_, velocity_);
-        map_->set_window_end(displacement_, velocity_);
+        set_guess(guess);
         try
           {
             for (step_in_window_ = 0; step_in_window_ < n; ++step_in_window_)
@@ -216,7 +245,7 @@ namespace floe::coupling
           {
             // back to the window's start, so that what the run writes is a whole state
             step_in_window_ = 0;
-            map_->window_mean_load(n);
+            map_->window_mean_loads(substep_steps);
             back_to_start();
             throw dem::InstabilityError(std::string(e.what()) + " (in iteration " + std::to_string(iteration + 1) +
                                         " of the implicit exchange's window from t = " +
@@ -225,7 +254,7 @@ namespace floe::coupling
                                         ")");
           }
         step_in_window_ = 0;
-        const Eigen::VectorXd answer = answer_to(map_->window_mean_load(n), start);
+        const Eigen::VectorXd answer = answer_to(map_->window_mean_loads(substep_steps), start);
         back_to_start();
         ++iteration;
         if (!answer.allFinite())
@@ -240,8 +269,7 @@ namespace floe::coupling
           break;
         guess = relaxation_.next_input(guess, answer);
       }
-    unpack(best, window, displacement_, velocity_);
-    map_->set_window_end(displacement_, velocity_);
+    set_guess(best);
     ++iterations_.windows;
     iterations_.iterations += iteration;
     iterations_.most_in_a_window = std::max(iterations_.most_in_a_window, iteration);
@@ -255,7 +283,7 @@ namespace floe::coupling
   void
   CoSimulation::end_implicit_window()
   {
-    map_->window_mean_load(parameters_.steps_per_exchange);
+    map_->window_mean_loads(parameters_.steps_per_structure_step());
     structure_->restore(window_end_state_);
     account_.end_window(*structure_);
     {
@@ -269,17 +297,19 @@ namespace floe::coupling
   std::string
   CoSimulation::describe() const
   {
-    const std::string bound = stability_.describe(parameters_.steps_per_exchange, implicit());
+    const std::string bound =
+      stability_.describe(parameters_.steps_per_exchange, implicit(), parameters_.structure_substeps);
     if (!implicit())
       return bound;
     char line[400];
     std::snprintf(line, sizeof line,
-                  "coupling: implicit exchange every %u DEM steps, each window repeated until the surface's motion "
-                  "at its end agrees with the structure's answer within %.3g of its motion over the window (at most "
-                  "%u iterations; Aitken's relaxation from %.3g); of the explicit exchange's bound it keeps the "
-                  "window's and the mode's parts, not the added mass's: ",
-                  parameters_.steps_per_exchange, parameters_.implicit_tolerance, parameters_.implicit_max_iterations,
-                  parameters_.implicit_initial_relaxation);
+                  "coupling: implicit exchange every %u DEM steps in %u structural steps, each window repeated "
+                  "until the surface's motion at their ends agrees with the structure's answer within %.3g of its "
+                  "motion over the window (at most %u iterations; Aitken's relaxation from %.3g); of the explicit "
+                  "exchange's bound it keeps the window's and the mode's parts on each structural step, not the "
+                  "added mass's: ",
+                  parameters_.steps_per_exchange, parameters_.structure_substeps, parameters_.implicit_tolerance,
+                  parameters_.implicit_max_iterations, parameters_.implicit_initial_relaxation);
     return line + bound.substr(bound.find(':') + 2);
   }
 
@@ -293,6 +323,7 @@ namespace floe::coupling
         return;
       archive.same(static_cast<int>(structure_->mode()), "the structure's mode (0 rigid, 1 elastic, 2 modal)");
       archive.same(static_cast<int>(parameters_.exchange), "the exchange (0 explicit, 1 implicit)");
+      archive.same(parameters_.structure_substeps, "the structural steps a window (Coupling/structure substeps)");
       archive(step_in_window_);
       archive(n_exchanges_);
       map_->archive_state(archive);

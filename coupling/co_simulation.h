@@ -15,7 +15,11 @@
 // guess; the DEM then runs the window a last time, step by step as the run's monitors see it,
 // against the guess that converged, and the structure takes its answer to it. Each window costs
 // two DEM passes or more (the iterations, then that last one), and a structural step more than
-// its iterations (the first guess). The interface's energy is
+// its iterations (the first guess). With structure substeps (preCICE's waveform iteration) the
+// implicit window holds several structural steps: the guess and the answer are the surface's
+// motion at each one's end, each takes the mean load of its own DEM steps, and the DEM sees the
+// surface between the ends of the one it is in; the window sets how often the DEM's state is
+// saved and iterated, the substep the time resolution. The interface's energy is
 // accounted on both sides (InterfaceAccount), which about every 256 DEM steps also checks that
 // the run is stable.
 // A rigid structure (or an STL surface, which has none) makes the loop the DEM alone: the mesh
@@ -86,6 +90,8 @@ namespace floe::coupling
     /// Whether a structure moves with the ice (elastic or modal); false: the DEM alone.
     bool flexible() const { return structure_ != nullptr; }
     unsigned int steps_per_exchange() const { return parameters_.steps_per_exchange; }
+    /// The structure's steps a window (more than one: the implicit exchange's substeps).
+    unsigned int structure_substeps() const { return parameters_.structure_substeps; }
     /// The explicit exchange's stability, assessed at construction (a flexible structure only;
     /// beyond the bound the constructor threw dem::InputError unless the parameters allow it).
     const CouplingStability &stability() const { return stability_; }
@@ -112,9 +118,12 @@ namespace floe::coupling
     void iterate_window(const DemStep &dem_step);
     /// Implicit: the structure at its answer to the window's load, the next window begun at its motion.
     void end_implicit_window();
-    /// Implicit: the structure's answer to the window's mean @p load from its state @p start,
-    /// which it is put back to, as the surface's motion packed [m; m/s x window].
-    Eigen::VectorXd answer_to(const std::vector<dem::Vec3> &load, const std::vector<double> &start);
+    /// Implicit: the structure's answer to the window's @p loads, each substep's mean, from its
+    /// state @p start, which it is put back to, as the surface's motion at each substep's end
+    /// packed [m; m/s x substep].
+    Eigen::VectorXd answer_to(const std::vector<std::vector<dem::Vec3>> &loads, const std::vector<double> &start);
+    /// Implicit: the surface's motion at the substeps' ends the DEM runs against, packed as an answer.
+    void            set_guess(const Eigen::VectorXd &guess);
     /// Stops the run (dem::InstabilityError) where the structure's motion is not finite, or the
     /// interface's energy account is out of its bounds.
     void            check_stability();

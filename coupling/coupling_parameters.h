@@ -49,6 +49,14 @@ namespace floe::coupling
     /// Implicit: the relaxation of each window's first iteration (Aitken's initial factor), in
     /// (0, 1] [-].
     double implicit_initial_relaxation = 0.5;
+    /// Implicit: structural steps per window [-], dividing steps_per_exchange: the structure
+    /// advances this many times across the window, each step under the mean load of its own DEM
+    /// steps, and the DEM sees the surface move between their ends (preCICE's waveform
+    /// iteration), so that a long window keeps the structure's and the load's time resolution.
+    unsigned int structure_substeps = 1;
+
+    /// DEM steps per structural step [-].
+    unsigned int steps_per_structure_step() const { return steps_per_exchange / structure_substeps; }
 
     /// Throws dem::InputError naming the parameter when it is out of range.
     void
@@ -62,6 +70,16 @@ namespace floe::coupling
                             max_iterations_limit, dem::Bound::closed);
       dem::require_in_range("Coupling/implicit initial relaxation", implicit_initial_relaxation, "", 0.0,
                             dem::Bound::open, 1.0, dem::Bound::closed);
+      dem::require_in_range("Coupling/structure substeps", structure_substeps, "", 1, dem::Bound::closed,
+                            max_steps_per_exchange, dem::Bound::closed);
+      if (steps_per_exchange % structure_substeps != 0)
+        throw dem::InputError("parameter 'Coupling/structure substeps' = " + std::to_string(structure_substeps) +
+                              " does not divide 'Coupling/steps per exchange' = " +
+                              std::to_string(steps_per_exchange) + ": each substep takes a whole number of DEM steps");
+      if (structure_substeps > 1 && exchange != Exchange::implicit)
+        throw dem::InputError("parameter 'Coupling/structure substeps' = " + std::to_string(structure_substeps) +
+                              " needs 'Coupling/exchange' = implicit (the explicit exchange has one structural step a "
+                              "window; shorten the window instead)");
     }
   };
 } // namespace floe::coupling

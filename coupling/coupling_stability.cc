@@ -190,19 +190,22 @@ namespace floe::coupling
   }
 
   std::string
-  CouplingStability::describe(const unsigned int steps_per_exchange, const bool implicit) const
+  CouplingStability::describe(const unsigned int steps_per_exchange, const bool implicit,
+                              const unsigned int substeps) const
   {
     std::string line;
-    append(line,
-                                "coupling: exchange window %.3g s (%u DEM steps), %.3g of the ice's contact time %.3g s "
-                                "(at most %.3g; contact damping ratio %.2f)",
-                                window, steps_per_exchange, window / contact_time, contact_time, max_window_per_contact,
-                                damping_ratio);
+    if (substeps > 1)
+      append(line, "coupling: structural substep %.3g s (%u DEM steps, %u to the window of %u)", window,
+             steps_per_exchange / substeps, substeps, steps_per_exchange);
+    else
+      append(line, "coupling: exchange window %.3g s (%u DEM steps)", window, steps_per_exchange);
+    append(line, ", %.3g of the ice's contact time %.3g s (at most %.3g; contact damping ratio %.2f)",
+           window / contact_time, contact_time, max_window_per_contact, damping_ratio);
     const double turn = 2.0 * M_PI * fastest_frequency() * window;
     if (highest_frequency > 0.0)
       append(line,
-                              "; the highest mode kept (%.4g Hz) turns %.3g rad per window (at most %.3g)", highest_frequency,
-                              turn, max_mode_turn_per_window);
+                              "; the highest mode kept (%.4g Hz) turns %.3g rad per %s (at most %.3g)", highest_frequency,
+                              turn, substeps > 1 ? "substep" : "window", max_mode_turn_per_window);
     else if (contact_time < HUGE_VAL)
       append(line,
                               "; the contacts excite the elastic model up to 1 / (2 t_c) = %.4g Hz, which turns %.3g rad per "
@@ -238,15 +241,20 @@ namespace floe::coupling
   }
 
   void
-  CouplingStability::check(const unsigned int steps_per_exchange, const bool implicit) const
+  CouplingStability::check(const unsigned int steps_per_exchange, const bool implicit,
+                           const unsigned int substeps) const
   {
     if (within_bound(implicit))
       return;
-    std::string message = "Coupling/steps per exchange = " + std::to_string(steps_per_exchange) + " is beyond the " +
+    const std::string what = substeps > 1 ? "Coupling/steps per exchange = " + std::to_string(steps_per_exchange) +
+                                              " in Coupling/structure substeps = " + std::to_string(substeps) + " (" +
+                                              std::to_string(steps_per_exchange / substeps) + " DEM steps a substep)"
+                                          : "Coupling/steps per exchange = " + std::to_string(steps_per_exchange);
+    std::string message = what + " is beyond the " +
                           (implicit ? "implicit exchange's bound (the explicit one's without the added mass, which "
                                       "the iterations cure): "
                                     : "explicit exchange's stability bound: ") +
-                          describe(steps_per_exchange, implicit) + ". ";
+                          describe(steps_per_exchange, implicit, substeps) + ". ";
     if (!implicit && growth_per_contact > max_growth_per_contact && longest_window_steps == 0)
       message += "The ice in contact outweighs what the structure moves with over a window, at any window (the "
                  "added-mass instability of a partitioned scheme): no window cures it; make the structure "
@@ -261,13 +269,17 @@ namespace floe::coupling
                                      steps(max_window_per_contact * contact_time));
         if (highest_frequency > 0.0)
           most = std::min(most, steps(max_mode_turn_per_window / (2.0 * M_PI * highest_frequency)));
-        const std::string why = implicit ? " (the structure takes each window's mean load: over a longer window "
-                                           "the ice's contacts begin and end within it, and the answer is wrong however "
-                                           "well the window converges)"
+        const std::string why = implicit ? " (the structure takes each structural step's mean load: over a longer "
+                                           "one the ice's contacts begin and end within it, and the answer is wrong "
+                                           "however well the window converges)"
                                          : " (the structure's apparent mass is smaller over a shorter window, and is "
                                            "assessed again when the scene runs with it)";
-        message += most > 0 ? "Exchange more often: at most " + std::to_string(most) + " steps per exchange" + why +
-                                ", or take a shorter DEM step (Run/time step)"
+        const std::string advice =
+          implicit ? "Step the structure more often: at most " + std::to_string(most) +
+                       " DEM steps per structural step (Coupling/steps per exchange over Coupling/structure "
+                       "substeps; more substeps keep the window)"
+                   : "Exchange more often: at most " + std::to_string(most) + " steps per exchange";
+        message += most > 0 ? advice + why + ", or take a shorter DEM step (Run/time step)"
                             : std::string("No window is within the bound");
         if (!implicit && growth_per_contact > max_growth_per_contact)
           message += ", or exchange implicitly (Coupling/exchange = implicit)";

@@ -37,9 +37,11 @@
 // rad) 1.2 %, every 12 steps (0.78 rad) 20 %. The line says so past 0.25 rad.
 // The implicit exchange (co_simulation.h) iterates each window until the structure's answer is the
 // DEM's guess, so no lag grows: its bound keeps the window's and the mode's parts (the structure
-// still takes each window's mean load and the DEM a straight path of the surface across it) and
-// drops the added mass's (the light demo cone every 50 steps, 1.04 t_c, converged in 2.8
-// iterations a window and its two sides' work came out 3.2 times apart).
+// still takes each structural step's mean load and the DEM a straight path of the surface across
+// it) and drops the added mass's (the light demo cone every 50 steps, 1.04 t_c, in one structural
+// step converged in 2.8 iterations a window and its two sides' work came out 3.2 times apart).
+// With substeps those parts are on the structural step, not the window: the same cone every 50
+// steps in 50 substeps is the every-step implicit run (validation/implicit_exchange).
 #include "dem/system.h"
 #include "structure/structure_model.h"
 
@@ -58,7 +60,7 @@ namespace floe::coupling
     /// Windows are tried up to this many DEM steps for the longest within the bound.
     static constexpr unsigned int max_steps_tried = 1000;
 
-    double      window            = 0.0;      ///< the exchange window [s]
+    double      window            = 0.0;      ///< the exchange window, or its substep [s]
     double      time_step         = 0.0;      ///< the DEM's [s]
     /// the scene's shortest contact time, the DEM's t_c (ice on ice or on a wall; the ice on the
     /// structure's is a little longer: on the safe side) [s]
@@ -79,11 +81,13 @@ namespace floe::coupling
     /// @p implicit: the implicit exchange's bound, which leaves out the growth (the added mass).
     bool   within_bound(bool implicit = false) const;
     /// One line for the plan: the window against the contact time and the highest mode, mu, the
-    /// model's growth and the longest window within the bound.
-    std::string describe(unsigned int steps_per_exchange, bool implicit = false) const;
-    /// Throws dem::InputError naming Coupling/steps per exchange and the bound crossed; for the
-    /// @p implicit exchange the window's and the mode's parts only.
-    void check(unsigned int steps_per_exchange, bool implicit = false) const;
+    /// model's growth and the longest window within the bound. With the implicit exchange's
+    /// @p substeps, what is assessed (window, the structure's time step) is one substep.
+    std::string describe(unsigned int steps_per_exchange, bool implicit = false, unsigned int substeps = 1) const;
+    /// Throws dem::InputError naming Coupling/steps per exchange (and Coupling/structure
+    /// substeps) and the bound crossed; for the @p implicit exchange the window's and the mode's
+    /// parts only.
+    void check(unsigned int steps_per_exchange, bool implicit = false, unsigned int substeps = 1) const;
   };
 
   /// The linear model's growth of a sphere's contact motion per contact time [-] (0: decays or

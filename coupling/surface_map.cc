@@ -1,68 +1,83 @@
 #include "coupling/surface_map.h"
 
+#include <algorithm>
+
 namespace floe::coupling
 {
-  SurfaceMap::SurfaceMap(std::vector<dem::Vec3> rest)
+  SurfaceMap::SurfaceMap(std::vector<dem::Vec3> rest, const unsigned int substeps)
     : rest_(std::move(rest))
-    , load_sum_(rest_.size(), dem::Vec3::Zero())
+    , load_sum_(substeps, std::vector<dem::Vec3>(rest_.size(), dem::Vec3::Zero()))
     , mean_load_(load_sum_)
+    , displacement_(substeps + 1)
+    , velocity_(substeps + 1)
   {}
 
   void
   SurfaceMap::begin_window(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity)
   {
-    std::swap(displacement_0_, displacement_1_);
-    std::swap(velocity_0_, velocity_1_);
-    displacement_1_ = displacement;
-    velocity_1_     = velocity;
+    std::swap(displacement_.front(), displacement_.back());
+    std::swap(velocity_.front(), velocity_.back());
+    displacement_.back() = displacement;
+    velocity_.back()     = velocity;
   }
 
   void
   SurfaceMap::begin_window_at(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity)
   {
-    displacement_0_ = displacement_1_ = displacement;
-    velocity_0_ = velocity_1_ = velocity;
+    std::fill(displacement_.begin(), displacement_.end(), displacement);
+    std::fill(velocity_.begin(), velocity_.end(), velocity);
   }
 
   void
-  SurfaceMap::set_window_end(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity)
+  SurfaceMap::set_substep_end(const unsigned int substep, const std::vector<dem::Vec3> &displacement,
+                              const std::vector<dem::Vec3> &velocity)
   {
-    displacement_1_ = displacement;
-    velocity_1_     = velocity;
+    displacement_.at(substep + 1) = displacement;
+    velocity_.at(substep + 1)     = velocity;
   }
 
   void
   SurfaceMap::motion_at(const double w, std::vector<dem::Vec3> &positions, std::vector<dem::Vec3> &velocities) const
   {
+    const unsigned int n     = substeps();
+    const unsigned int j     = std::min(n - 1, static_cast<unsigned int>(w * n)); // the substep w falls in
+    const double       along = w * n - j;
+    const auto &d0 = displacement_[j], &d1 = displacement_[j + 1], &v0 = velocity_[j], &v1 = velocity_[j + 1];
     positions.resize(rest_.size());
     velocities.resize(rest_.size());
     for (std::size_t v = 0; v < rest_.size(); ++v)
       {
-        positions[v]  = rest_[v] + (1.0 - w) * displacement_0_[v] + w * displacement_1_[v];
-        velocities[v] = (1.0 - w) * velocity_0_[v] + w * velocity_1_[v];
+        positions[v]  = rest_[v] + (1.0 - along) * d0[v] + along * d1[v];
+        velocities[v] = (1.0 - along) * v0[v] + along * v1[v];
       }
   }
 
   void
-  SurfaceMap::add_loads(const std::vector<dem::Vec3> &vertex_loads)
+  SurfaceMap::add_loads(const std::vector<dem::Vec3> &vertex_loads, const unsigned int substep)
   {
+    std::vector<dem::Vec3> &sum = load_sum_[substep];
     for (std::size_t v = 0; v < rest_.size(); ++v)
-      load_sum_[v] += vertex_loads[v];
+      sum[v] += vertex_loads[v];
   }
 
-  const std::vector<dem::Vec3> &
-  SurfaceMap::window_mean_load(const unsigned int n_steps)
+  const std::vector<std::vector<dem::Vec3>> &
+  SurfaceMap::window_mean_loads(const unsigned int n_steps)
   {
-    for (std::size_t v = 0; v < rest_.size(); ++v)
-      mean_load_[v] = load_sum_[v] / n_steps, load_sum_[v].setZero();
+    for (std::size_t j = 0; j < load_sum_.size(); ++j)
+      for (std::size_t v = 0; v < rest_.size(); ++v)
+        mean_load_[j][v] = load_sum_[j][v] / n_steps, load_sum_[j][v].setZero();
     return mean_load_;
   }
 
+  // One window of one step has the layout of the map before substeps: its sum, its mean, then
+  // the motion at the window's two ends.
   void
   SurfaceMap::archive_state(dem::StateArchive &archive)
   {
-    for (std::vector<dem::Vec3> *v : {&load_sum_, &mean_load_, &displacement_0_, &velocity_0_, &displacement_1_,
-                                      &velocity_1_})
-      archive(*v);
+    for (auto *series : {&load_sum_, &mean_load_})
+      for (std::vector<dem::Vec3> &v : *series)
+        archive(v);
+    for (std::size_t j = 0; j < displacement_.size(); ++j)
+      archive(displacement_[j]), archive(velocity_[j]);
   }
 } // namespace floe::coupling

@@ -30,8 +30,9 @@ namespace floe::dem
     /// 8: the coupling's interface account keeps each window's work; 9: the particles keep their
     /// plate's face, the time section the plates' speed; 10: and the fed particles left out;
     /// 11: and the loose particles fed ones replaced; 12: the bonds section lists the refused
-    /// pairs (the time section no longer counts them)
-    static constexpr std::uint32_t format_version = 12;
+    /// pairs (the time section no longer counts them); 13: the coupling section keeps the
+    /// structure's substeps a window and each one's loads and motion
+    static constexpr std::uint32_t format_version = 13;
 
     /// An archive writing to @p out; writes the header at once.
     static StateArchive writer(std::ostream &out);

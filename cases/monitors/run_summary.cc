@@ -84,7 +84,8 @@ namespace floe::cases
       return {{"mode", "rigid"}, {"surface", "stl"}};
     const structure::StructureCost cost = s->cost();
     ordered_json exchange{{"kind", coupling::to_string(simulation_.loop->exchange())},
-                          {"steps_per_exchange", simulation_.loop->steps_per_exchange()}};
+                          {"steps_per_exchange", simulation_.loop->steps_per_exchange()},
+                          {"structure_substeps", simulation_.loop->structure_substeps()}};
     if (simulation_.loop->implicit())
       {
         const coupling::ImplicitIterations &i = simulation_.loop->iterations();

@@ -33,6 +33,13 @@ namespace floe::cases
                       dealii::Patterns::Double(0.0, 1.0),
                       "implicit: the relaxation of each window's first iteration, Aitken's initial factor in (0, 1] "
                       "(later ones follow from the residuals)");
+    prm.declare_entry("structure substeps", std::to_string(d.structure_substeps),
+                      dealii::Patterns::Integer(1, d.max_steps_per_exchange),
+                      "implicit: structural steps per window, dividing 'steps per exchange': the structure advances "
+                      "this many times across each window, each under the mean load of its own DEM steps, and the DEM "
+                      "sees the surface move between their ends (waveform iteration: a long window with the "
+                      "structure's and the load's time resolution of a short one; the bound floe check prints is on "
+                      "the substep)");
     prm.leave_subsection();
   }
 
@@ -46,6 +53,7 @@ namespace floe::cases
     parameters.implicit_tolerance            = prm.get_double("implicit tolerance");
     parameters.implicit_max_iterations       = prm.get_integer("implicit max iterations");
     parameters.implicit_initial_relaxation   = prm.get_double("implicit initial relaxation");
+    parameters.structure_substeps            = prm.get_integer("structure substeps");
     prm.leave_subsection();
     parameters.check();
   }

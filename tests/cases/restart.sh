@@ -5,7 +5,8 @@
 # The scene is small but complete: a bonded sheet breaking on the elastic cone, exchanging every
 # 3 DEM steps, so that the checkpoint holds particles, bonds, contacts, the mesh wall, the
 # structure's state and the coupling window (MODE elastic; MODE implicit iterates each window
-# of 5 steps, so that the checkpoint also comes in the middle of a window's last pass); or on the rigid cone moving with a
+# of 10 steps in two structural steps, so that the checkpoint also comes in the middle of a
+# window's last pass, with a substep's loads summed); or on the rigid cone moving with a
 # prescribed velocity, which the coupling leaves to the DEM, the sheet fed by the inflow
 # boundary (three rows) between the basin's side walls (MODE rigid).
 #   restart.sh FLOE SCENE MODE
@@ -22,7 +23,8 @@ settings=(--set "Run/end time=0.04" --set "Run/checkpoint interval=0.01" --set "
 analysis=(spectrum.csv breaking_events.csv profile_depth.csv profile_polar.csv)
 if [ "$mode" == elastic ] || [ "$mode" == implicit ]; then
   settings+=(--set "Structure/mode=elastic" --set "Coupling/steps per exchange=3")
-  [ "$mode" == implicit ] && settings+=(--set "Coupling/exchange=implicit" --set "Coupling/steps per exchange=5")
+  [ "$mode" == implicit ] && settings+=(--set "Coupling/exchange=implicit" --set "Coupling/steps per exchange=10"
+                                        --set "Coupling/structure substeps=2")
   files=(forces.csv response.csv response_spectrum.csv cracks.csv "${analysis[@]}")
 else
   # The rigid run is fast: long enough that the kill after its first checkpoint comes mid-run.

@@ -366,7 +366,8 @@ TEST(ImplicitExchange, LightConeBeyondTheExplicitBoundKeepsItsEnergyAndConverges
   catch (const dem::InputError &e)
     {
       EXPECT_NE(std::string(e.what()).find("beyond the implicit exchange's bound"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("at most 29 steps per exchange"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("at most 29 DEM steps per structural step"), std::string::npos)
+        << e.what();
     }
   Vec3   every_step = Vec3::Zero();
   double previous   = HUGE_VAL;
@@ -400,4 +401,70 @@ TEST(ImplicitExchange, LightConeBeyondTheExplicitBoundKeepsItsEnergyAndConverges
       EXPECT_LT(difference, 0.02) << n;
       previous = difference;
     }
+}
+
+TEST(ImplicitExchange, SubstepsGiveALongWindowTheAnswerOfItsShortSteps)
+{
+  // The light cone of the test above, iterated over windows of 8 DEM steps. With one structural
+  // step a window, the structure takes the window's mean load and the DEM a straight path of the
+  // surface across it: the rebound is a few tenths of a percent off every step's. With the
+  // structure stepping inside the window (waveform iteration), 4 substeps of 2 DEM steps give the
+  // rebound of windows of 2 steps and 8 substeps that of every step: the same discrete equations,
+  // solved a window at a time, to the iterations' tolerance.
+  structure::StructureParameters p = soft_cone(structure::StructureMode::elastic, 1.0e9);
+  p.material.density = 150.0;
+  coupling::CouplingParameters coupling;
+  coupling.exchange           = coupling::Exchange::implicit;
+  coupling.implicit_tolerance = 1e-7;
+  const auto impact = [&](const unsigned int steps, const unsigned int substeps) {
+    coupling.steps_per_exchange = steps;
+    coupling.structure_substeps = substeps;
+    coupling::ImplicitIterations iterations;
+    const Impact i = throw_sphere(p, coupling, sphere_speed, &iterations, 2.0 * duration);
+    EXPECT_EQ(iterations.not_converged, 0u) << steps << " in " << substeps;
+    EXPECT_NEAR(i.energy.work_by_ice_structure_side, i.energy.work_by_ice_dem_side,
+                0.03 * i.energy.work_by_ice_dem_side) << steps << " in " << substeps;
+    std::printf("every %u steps in %u substeps: rebound (%.8f, %.8f, %.8f) m/s; %.3g iterations a window, at most %u\n",
+                steps, substeps, i.velocity_after.x(), i.velocity_after.y(), i.velocity_after.z(),
+                static_cast<double>(iterations.iterations) / iterations.windows, iterations.most_in_a_window);
+    return i.velocity_after;
+  };
+  const Vec3 every_step = impact(1, 1), windows_of_two = impact(2, 1);
+  const Vec3 one_step = impact(8, 1), substeps_of_two = impact(8, 4), substeps_of_one = impact(8, 8);
+  EXPECT_GT((one_step - every_step).norm(), 1e-3 * sphere_speed);
+  EXPECT_LT((substeps_of_two - windows_of_two).norm(), 1e-6 * sphere_speed);
+  EXPECT_LT((substeps_of_one - every_step).norm(), 1e-6 * sphere_speed);
+
+  // The bound is on the structural step: a window of 30 steps, refused in one, is taken in 30.
+  const auto          cone   = structure::Structure::make(p);
+  dem::System         system = sphere_scene(*cone, p, sphere_speed);
+  dealii::TimerOutput timer(std::cout, dealii::TimerOutput::never, dealii::TimerOutput::wall_times);
+  coupling.steps_per_exchange = coupling.structure_substeps = 30;
+  EXPECT_NO_THROW(coupling::CoSimulation(system, 0, cone.get(), coupling, timer));
+}
+
+TEST(ImplicitExchange, SubstepsAreRefusedWhereTheyDoNotDivideTheWindowOrTheExchangeIsExplicit)
+{
+  coupling::CouplingParameters coupling;
+  coupling.steps_per_exchange = 10;
+  coupling.structure_substeps = 2;
+  const auto refused = [&] {
+    try
+      {
+        coupling.check();
+      }
+    catch (const dem::InputError &e)
+      {
+        return std::string(e.what());
+      }
+    return std::string();
+  };
+  EXPECT_NE(refused().find("needs 'Coupling/exchange' = implicit"), std::string::npos) << refused();
+  coupling.exchange = coupling::Exchange::implicit;
+  EXPECT_EQ(refused(), "");
+  coupling.structure_substeps = 3;
+  EXPECT_NE(refused().find("'Coupling/structure substeps' = 3 does not divide 'Coupling/steps per exchange' = 10"),
+            std::string::npos) << refused();
+  coupling.structure_substeps = 0;
+  EXPECT_NE(refused().find("'Coupling/structure substeps' = 0 is outside"), std::string::npos) << refused();
 }
