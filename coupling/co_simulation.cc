@@ -40,14 +40,6 @@ namespace floe::coupling
           velocity[v]     = motion.segment<3>(3 * (n + v)) / window;
         }
     }
-
-    /// @p motion, packed, at the end of each of @p substeps: the series an implicit window's
-    /// unknown is when the surface does not move.
-    Eigen::VectorXd
-    repeated(const Eigen::VectorXd &motion, const unsigned int substeps)
-    {
-      return motion.replicate(substeps, 1);
-    }
   } // namespace
 
   CoSimulation::CoSimulation(dem::System &system, const std::size_t wall_index, structure::Structure *structure,
@@ -125,8 +117,7 @@ namespace floe::coupling
   {
     {
       TimerOutput::Scope scope(timer_, "mapping");
-      map_->motion_at(static_cast<double>(step_in_window_ + 1) / parameters_.steps_per_exchange, positions_,
-                      velocities_);
+      map_->motion_at(step_in_window_ + 1, parameters_.steps_per_exchange, positions_, velocities_);
       mutable_wall().set_vertex_motion(positions_, velocities_);
     }
     {
@@ -158,13 +149,29 @@ namespace floe::coupling
   CoSimulation::check_stability()
   {
     if (++n_exchanges_ % std::max(1u, stability_check_steps / parameters_.steps_per_exchange) == 0)
-      account_.check(*structure_, displacement_, velocity_, system_.time(), parameters_.steps_per_exchange);
+      account_.check(*structure_, displacement_, velocity_, system_.time(), shorter_step());
+  }
+
+  std::string
+  CoSimulation::shorter_step() const
+  {
+    const std::string n = std::to_string(parameters_.steps_per_exchange);
+    if (parameters_.structure_substeps == 1)
+      return "lower 'Coupling/steps per exchange' (now " + n + ")";
+    return "raise 'Coupling/structure substeps' (now " + std::to_string(parameters_.structure_substeps) +
+           ", dividing 'Coupling/steps per exchange' = " + n + ") or lower the steps per exchange";
+  }
+
+  std::size_t
+  CoSimulation::packed_size() const
+  {
+    return 6 * wall().vertices().size();
   }
 
   Eigen::VectorXd
   CoSimulation::answer_to(const std::vector<std::vector<dem::Vec3>> &loads, const std::vector<double> &start)
   {
-    const std::size_t one = 6 * wall().vertices().size();
+    const std::size_t one = packed_size();
     Eigen::VectorXd   answer(one * loads.size());
     for (std::size_t j = 0; j < loads.size(); ++j)
       {
@@ -185,7 +192,7 @@ namespace floe::coupling
   void
   CoSimulation::set_guess(const Eigen::VectorXd &guess)
   {
-    const std::size_t one = 6 * wall().vertices().size();
+    const std::size_t one = packed_size();
     for (unsigned int j = 0; j < parameters_.structure_substeps; ++j)
       {
         unpack(guess.segment(j * one, one), structure_->time_step(), displacement_, velocity_);
@@ -221,12 +228,11 @@ namespace floe::coupling
     };
     const auto what_to_change = [&] {
       return "lower 'Coupling/implicit initial relaxation' (now " +
-             std::to_string(parameters_.implicit_initial_relaxation) + ") or 'Coupling/steps per exchange' (now " +
-             std::to_string(n) + ")";
+             std::to_string(parameters_.implicit_initial_relaxation) + "), or " + shorter_step();
     };
     const unsigned int    substeps = parameters_.structure_substeps, substep_steps = n / substeps;
     const Eigen::VectorXd at_start =
-      repeated(pack(map_->start_displacement(), map_->start_velocity(), structure_->time_step()), substeps);
+      pack(map_->start_displacement(), map_->start_velocity(), structure_->time_step()).replicate(substeps, 1);
     Eigen::VectorXd guess =
                       answer_to(std::vector<std::vector<dem::Vec3>>(substeps, map_->last_mean_load()), start),
                     best = guess;
@@ -245,7 +251,7 @@ namespace floe::coupling
           {
             // back to the window's start, so that what the run writes is a whole state
             step_in_window_ = 0;
-            map_->window_mean_loads(substep_steps);
+            map_->clear_loads();
             back_to_start();
             throw dem::InstabilityError(std::string(e.what()) + " (in iteration " + std::to_string(iteration + 1) +
                                         " of the implicit exchange's window from t = " +
@@ -301,16 +307,19 @@ namespace floe::coupling
       stability_.describe(parameters_.steps_per_exchange, implicit(), parameters_.structure_substeps);
     if (!implicit())
       return bound;
-    char line[400];
-    std::snprintf(line, sizeof line,
-                  "coupling: implicit exchange every %u DEM steps in %u structural steps, each window repeated "
-                  "until the surface's motion at their ends agrees with the structure's answer within %.3g of its "
-                  "motion over the window (at most %u iterations; Aitken's relaxation from %.3g); of the explicit "
-                  "exchange's bound it keeps the window's and the mode's parts on each structural step, not the "
-                  "added mass's: ",
-                  parameters_.steps_per_exchange, parameters_.structure_substeps, parameters_.implicit_tolerance,
-                  parameters_.implicit_max_iterations, parameters_.implicit_initial_relaxation);
-    return line + bound.substr(bound.find(':') + 2);
+    const unsigned int k = parameters_.structure_substeps;
+    char               numbers[3][32];
+    std::snprintf(numbers[0], sizeof numbers[0], "%u", parameters_.steps_per_exchange);
+    std::snprintf(numbers[1], sizeof numbers[1], "%.3g", parameters_.implicit_tolerance);
+    std::snprintf(numbers[2], sizeof numbers[2], "%.3g", parameters_.implicit_initial_relaxation);
+    const std::string in_substeps = k > 1 ? " in " + std::to_string(k) + " structural steps" : "";
+    return "coupling: implicit exchange every " + std::string(numbers[0]) + " DEM steps" + in_substeps +
+           ", each window repeated until the surface's motion at " + (k > 1 ? "their ends" : "its end") +
+           " agrees with the structure's answer within " + numbers[1] +
+           " of its motion over the window (at most " + std::to_string(parameters_.implicit_max_iterations) +
+           " iterations; Aitken's relaxation from " + numbers[2] +
+           "); of the explicit exchange's bound it keeps the window's and the mode's parts" +
+           (k > 1 ? " on each structural step" : "") + ", not the added mass's: " + bound.substr(bound.find(':') + 2);
   }
 
   void

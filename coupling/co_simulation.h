@@ -2,8 +2,8 @@
 // The co-simulation loop (architecture.md, coupling): the DEM and the structure exchange loads
 // and motion through the structure's wetted surface, which is the DEM's triangle-mesh wall (the
 // same vertices, in the same order). The loop owns the exchange window: the structure steps once
-// per window of n DEM steps (n = 1: every step), and the loop fixes the structure's time step to
-// the window. Serial staggering: at the end of a window the structure advances one window ahead
+// per window of n DEM steps (n = 1: every step), or with the implicit exchange's substeps k times,
+// and the loop fixes the structure's time step to the window (over k). Serial staggering: at the end of a window the structure advances one window ahead
 // under the window's mean load (SurfaceMap, conservative), and during the next window the DEM
 // sees the surface at the linear interpolation of the structure's motion between the window's
 // ends (SurfaceMap, consistent). That is the explicit exchange, within the stability bound it is
@@ -109,14 +109,14 @@ namespace floe::coupling
 
     dem::TriangleMeshWall &mutable_wall();
     /// One DEM step with the surface at the window's interpolated motion; its vertex loads go to
-    /// the window's sum and the DEM side of the energy account.
+    /// its substep's sum and the DEM side of the energy account.
     void step_in_window(const DemStep &dem_step);
     /// Explicit: the structure a window ahead under @p load, the window after next begun.
     void advance_structure(const std::vector<dem::Vec3> &load);
     /// Implicit: the window's iterations from its start; returns with the DEM and the structure
-    /// back at the start and the map's end at the guess that converged.
+    /// back at the start and the map's substep ends at the guess that converged.
     void iterate_window(const DemStep &dem_step);
-    /// Implicit: the structure at its answer to the window's load, the next window begun at its motion.
+    /// Implicit: the structure at its answer to the window's loads, the next window begun at its motion.
     void end_implicit_window();
     /// Implicit: the structure's answer to the window's @p loads, each substep's mean, from its
     /// state @p start, which it is put back to, as the surface's motion at each substep's end
@@ -127,6 +127,10 @@ namespace floe::coupling
     /// Stops the run (dem::InstabilityError) where the structure's motion is not finite, or the
     /// interface's energy account is out of its bounds.
     void            check_stability();
+    /// What to change for a shorter structural step (the advice of a run stopped unstable).
+    std::string     shorter_step() const;
+    /// The length of the surface's motion at one instant, packed [-].
+    std::size_t     packed_size() const;
 
     dem::System               &system_;
     std::size_t                wall_index_;

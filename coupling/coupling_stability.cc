@@ -209,7 +209,7 @@ namespace floe::coupling
     else if (contact_time < HUGE_VAL)
       append(line,
                               "; the contacts excite the elastic model up to 1 / (2 t_c) = %.4g Hz, which turns %.3g rad per "
-                              "window", fastest_frequency(), turn);
+                              "%s", fastest_frequency(), turn, substeps > 1 ? "substep" : "window");
     if (!implicit && turn > accurate_turn_per_window) // the lag's error, which iterating removes
       append(line,
                               " (beyond %.3g rad the interface's work is off by about a quarter of the turn: expect %.0f %%)",
@@ -219,10 +219,11 @@ namespace floe::coupling
     else
       {
         append(line,
-                                "; the structure's apparent mass over a window is %.3g times the ice's in contact (%.3g "
+                                "; the structure's apparent mass over a %s is %.3g times the ice's in contact (%.3g "
                                 "kg/m^2 on %zu surface vertices in %zu sphere-sized footprints); the staggered contact "
                                 "grows %.3g %% per contact time (at most %.3g %%, ",
-                                mass_ratio, ice_areal_mass, contact_vertices, footprints, 100.0 * growth_per_contact,
+                                substeps > 1 ? "substep" : "window", mass_ratio, ice_areal_mass, contact_vertices,
+                                footprints, 100.0 * growth_per_contact,
                                 100.0 * max_growth_per_contact);
         if (longest_window_steps == 0)
           append(line, "which no window keeps at this apparent mass)");
@@ -235,7 +236,7 @@ namespace floe::coupling
       }
     append(line, "%s",
                   within_bound(implicit)     ? ""
-                  : implicit ? ": BEYOND the implicit exchange's bound (its window's or its mode's part)"
+                  : implicit ? ": BEYOND the implicit exchange's bound (its structural step's or its mode's part)"
                              : ": BEYOND the explicit exchange's stability bound");
     return line;
   }
@@ -274,11 +275,16 @@ namespace floe::coupling
                                            "however well the window converges)"
                                          : " (the structure's apparent mass is smaller over a shorter window, and is "
                                            "assessed again when the scene runs with it)";
-        const std::string advice =
-          implicit ? "Step the structure more often: at most " + std::to_string(most) +
-                       " DEM steps per structural step (Coupling/steps per exchange over Coupling/structure "
-                       "substeps; more substeps keep the window)"
-                   : "Exchange more often: at most " + std::to_string(most) + " steps per exchange";
+        std::string advice = "Exchange more often: at most " + std::to_string(most) + " steps per exchange";
+        if (implicit && most > 0)
+          {
+            unsigned int k = 1; // the fewest substeps of the window within the bound
+            while (steps_per_exchange % k != 0 || steps_per_exchange / k > most)
+              ++k;
+            advice = "Step the structure more often: at most " + std::to_string(most) +
+                     " DEM steps per structural step (Coupling/structure substeps = " + std::to_string(k) + ", " +
+                     std::to_string(steps_per_exchange / k) + " DEM steps each, keeps the window)";
+          }
         message += most > 0 ? advice + why + ", or take a shorter DEM step (Run/time step)"
                             : std::string("No window is within the bound");
         if (!implicit && growth_per_contact > max_growth_per_contact)

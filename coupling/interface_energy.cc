@@ -60,12 +60,11 @@ namespace floe::coupling
   void
   InterfaceAccount::check(const structure::Structure &structure, const std::vector<dem::Vec3> &displacement,
                           const std::vector<dem::Vec3> &velocity, const double time,
-                          const unsigned int steps_per_exchange) const
+                          const std::string &shorter_step) const
   {
     const auto fail = [&](const std::string &what) {
       throw dem::InstabilityError("the coupled run became unstable at t = " + std::to_string(time) + " s: " + what +
-                                  "; lower 'Coupling/steps per exchange' (now " +
-                                  std::to_string(steps_per_exchange) + ") or 'Run/time step'");
+                                  "; " + shorter_step + " or 'Run/time step'");
     };
     for (std::size_t v = 0; v < displacement.size(); ++v)
       if (!displacement[v].allFinite() || !velocity[v].allFinite())

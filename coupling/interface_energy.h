@@ -16,6 +16,7 @@
 #include "dem/vector.h"
 #include "structure/structure_model.h"
 
+#include <string>
 #include <vector>
 
 namespace floe::coupling
@@ -48,9 +49,10 @@ namespace floe::coupling
 
     /// Throws dem::InstabilityError when @p motion is not finite, when @p structure holds more
     /// energy than it was given, or when the two sides' work disagree beyond the lag; the
-    /// message names the time @p time [s] and what to change (@p steps_per_exchange, now).
+    /// message names the time @p time [s] and what to change (@p shorter_step: the coupling's
+    /// parameters for a shorter structural step, as they are now).
     void check(const structure::Structure &structure, const std::vector<dem::Vec3> &displacement,
-               const std::vector<dem::Vec3> &velocity, double time, unsigned int steps_per_exchange) const;
+               const std::vector<dem::Vec3> &velocity, double time, const std::string &shorter_step) const;
 
     void archive_state(dem::StateArchive &archive)
     {

@@ -1,6 +1,7 @@
 #include "coupling/surface_map.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace floe::coupling
 {
@@ -10,11 +11,14 @@ namespace floe::coupling
     , mean_load_(load_sum_)
     , displacement_(substeps + 1)
     , velocity_(substeps + 1)
-  {}
+  {
+    assert(substeps >= 1);
+  }
 
   void
   SurfaceMap::begin_window(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity)
   {
+    assert(substeps() == 1); // a window of substeps begins at its start: begin_window_at()
     std::swap(displacement_.front(), displacement_.back());
     std::swap(velocity_.front(), velocity_.back());
     displacement_.back() = displacement;
@@ -37,11 +41,12 @@ namespace floe::coupling
   }
 
   void
-  SurfaceMap::motion_at(const double w, std::vector<dem::Vec3> &positions, std::vector<dem::Vec3> &velocities) const
+  SurfaceMap::motion_at(const unsigned int step, const unsigned int n_steps, std::vector<dem::Vec3> &positions,
+                        std::vector<dem::Vec3> &velocities) const
   {
-    const unsigned int n     = substeps();
-    const unsigned int j     = std::min(n - 1, static_cast<unsigned int>(w * n)); // the substep w falls in
-    const double       along = w * n - j;
+    const unsigned int per_substep = n_steps / substeps();
+    const unsigned int j           = std::min(substeps() - 1, (step - 1) / per_substep); // the step's substep
+    const double       along       = static_cast<double>(step - j * per_substep) / per_substep;
     const auto &d0 = displacement_[j], &d1 = displacement_[j + 1], &v0 = velocity_[j], &v1 = velocity_[j + 1];
     positions.resize(rest_.size());
     velocities.resize(rest_.size());
@@ -67,6 +72,13 @@ namespace floe::coupling
       for (std::size_t v = 0; v < rest_.size(); ++v)
         mean_load_[j][v] = load_sum_[j][v] / n_steps, load_sum_[j][v].setZero();
     return mean_load_;
+  }
+
+  void
+  SurfaceMap::clear_loads()
+  {
+    for (std::vector<dem::Vec3> &sum : load_sum_)
+      std::fill(sum.begin(), sum.end(), dem::Vec3::Zero());
   }
 
   // One window of one step has the layout of the map before substeps: its sum, its mean, then

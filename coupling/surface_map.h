@@ -14,8 +14,8 @@
 // value per substep). The FE side of the map (vertex loads to nodal loads and nodal motion to
 // vertices, P^T and P) is the structure's own; the barycentric split of a contact onto its
 // triangle's vertices is the DEM wall's. Call order per window: begin_window() with the
-// structure's motion at the window's end, then per DEM step motion_at() and add_loads(), then
-// window_mean_loads(). The implicit exchange begins a window at the structure's motion at its
+// structure's motion at the window's end (one structural step a window), then per DEM step
+// motion_at() and add_loads(), then window_mean_loads(). The implicit exchange begins a window at the structure's motion at its
 // start (begin_window_at()) and gives each iteration's guess of the motion at the substeps' ends
 // (set_substep_end()).
 #include "dem/checkpoint.h"
@@ -31,8 +31,8 @@ namespace floe::coupling
     /// @p rest: the surface vertices at rest [m]; @p substeps: structural steps per window.
     explicit SurfaceMap(std::vector<dem::Vec3> rest, unsigned int substeps = 1);
 
-    /// A new window (of one structural step) starts where the last one ended; @p displacement
-    /// [m] and @p velocity [m/s] are the structure's surface motion at its end.
+    /// A new window (of one structural step: substeps() == 1) starts where the last one ended;
+    /// @p displacement [m] and @p velocity [m/s] are the structure's surface motion at its end.
     void begin_window(const std::vector<dem::Vec3> &displacement, const std::vector<dem::Vec3> &velocity);
 
     /// A new window starting at the surface's motion @p displacement [m], @p velocity [m/s]; the
@@ -46,15 +46,18 @@ namespace floe::coupling
     const std::vector<dem::Vec3> &start_displacement() const { return displacement_.front(); }
     const std::vector<dem::Vec3> &start_velocity() const { return velocity_.front(); }
 
-    /// Consistent motion: the vertices' positions [m] and velocities [m/s] at the fraction
-    /// @p w in [0, 1] of the window.
-    void motion_at(double w, std::vector<dem::Vec3> &positions, std::vector<dem::Vec3> &velocities) const;
+    /// Consistent motion: the vertices' positions [m] and velocities [m/s] at the end of DEM step
+    /// @p step (from 1) of the window's @p n_steps, in the substep it belongs to.
+    void motion_at(unsigned int step, unsigned int n_steps, std::vector<dem::Vec3> &positions,
+                   std::vector<dem::Vec3> &velocities) const;
 
     /// Conservative loads: adds one DEM step's vertex loads [N] to the sum of substep @p substep.
     void add_loads(const std::vector<dem::Vec3> &vertex_loads, unsigned int substep = 0);
 
     /// Each substep's mean vertex load over its @p n_steps DEM steps [N]; the sums start again.
     const std::vector<std::vector<dem::Vec3>> &window_mean_loads(unsigned int n_steps);
+    /// The sums start again, the last window's mean loads kept (a pass given up).
+    void clear_loads();
     /// The last substep's mean vertex load of the last window [N] (zero before the first).
     const std::vector<dem::Vec3> &last_mean_load() const { return mean_load_.back(); }
     unsigned int                  substeps() const { return static_cast<unsigned int>(load_sum_.size()); }

@@ -3,8 +3,8 @@
 // method; alpha = 0 is Newmark's average acceleration (unconditionally stable, no numerical
 // damping: the free undamped system keeps its energy exactly), alpha in (0, 1/3] damps the
 // highest frequencies. C = a M + b K (Rayleigh). The load is held over each step, as the coupling
-// gives it (the window's mean load: the DEM's impulse over the window and its work on the surface,
-// whose motion the DEM takes as linear between the step's ends): where it changes from one step
+// gives it (the mean load of the DEM steps the step spans: the DEM's impulse over them and its work
+// on the surface, whose motion the DEM takes as linear between the step's ends): where it changes from one step
 // to the next, the acceleration jumps by M^-1 (f_n+1 - f_n) at the step's start, and the loads'
 // work over the step is f_n+1 . (u_n+1 - u_n), the DEM's. (Taking the window's mean as the end
 // value of a ramp from the last window's instead lags the load by half a window, and a light

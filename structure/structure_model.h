@@ -58,7 +58,7 @@ namespace floe::structure
     std::size_t                         n_fe_cells() const;
 
     /// One structural step under the loads @p vertex_loads [N] (the force on the structure at
-    /// each surface vertex), held over the step (the exchange window's mean load), by the modal
+    /// each surface vertex), held over the step (the mean load of the DEM steps it spans), by the modal
     /// model and by Newmark / HHT alike.
     /// A rigid structure throws std::logic_error: nothing advances it.
     virtual void advance(const std::vector<Eigen::Vector3d> &vertex_loads);

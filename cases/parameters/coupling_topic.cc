@@ -9,8 +9,8 @@ namespace floe::cases
     prm.enter_subsection("Coupling");
     prm.declare_entry("steps per exchange", std::to_string(d.steps_per_exchange),
                       dealii::Patterns::Integer(1, d.max_steps_per_exchange),
-                      "DEM steps per structural step (elastic and modal): the structure advances once "
-                      "per window of this many DEM steps, under the window's mean load");
+                      "DEM steps per exchange window (elastic and modal): the structure advances once per window "
+                      "of this many DEM steps, under the window's mean load (implicit: 'structure substeps' times)");
     prm.declare_entry("refuse beyond stability bound", d.refuse_beyond_stability_bound ? "true" : "false",
                       dealii::Patterns::Bool(),
                       "whether a window beyond the explicit exchange's stability bound (printed by floe check) is "
@@ -24,7 +24,8 @@ namespace floe::cases
                       "structure or a long window)");
     prm.declare_entry("implicit tolerance", std::to_string(d.implicit_tolerance), dealii::Patterns::Double(0.0, 1.0),
                       "implicit: a window has converged when the structure's answer and the DEM's guess of the "
-                      "surface's motion at its end differ by at most this share of the motion over the window [-]");
+                      "surface's motion at its end (at each substep's end) differ by at most this share of the "
+                      "motion over the window [-]");
     prm.declare_entry("implicit max iterations", std::to_string(d.implicit_max_iterations),
                       dealii::Patterns::Integer(1, d.max_iterations_limit),
                       "implicit: iterations of a window at most; a window not converged by then takes its best "
