@@ -125,7 +125,7 @@ namespace floe::coupling
       dem_step();
     }
     TimerOutput::Scope scope(timer_, "mapping");
-    map_->add_loads(wall().vertex_loads(), step_in_window_ / parameters_.steps_per_structure_step());
+    map_->add_loads(wall().vertex_loads(), step_in_window_ + 1, parameters_.steps_per_exchange);
     account_.add_step(wall().vertex_loads(), velocities_, system_.time_step());
   }
 

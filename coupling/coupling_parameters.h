@@ -1,9 +1,9 @@
 #pragma once
 // What a scene says about the coupling of the DEM and the structure: how many DEM steps make one
 // exchange window, whether each window is exchanged once (explicit) or iterated to agreement
-// (implicit, in one structural step or several), and whether an explicit window beyond its stability bound
-// (coupling/coupling_stability.h) is refused. Plain data with its range check; cases/ declares
-// and parses it.
+// (implicit, in one structural step or several), and whether an explicit window beyond its
+// stability bound (coupling/coupling_stability.h) is refused. Plain data with its range check;
+// cases/ declares and parses it.
 #include "dem/input_error.h"
 
 #include <string>

@@ -194,6 +194,7 @@ namespace floe::coupling
                               const unsigned int substeps) const
   {
     std::string line;
+    const char *unit = substeps > 1 ? "substep" : "window"; // what the assessment's window is
     if (substeps > 1)
       append(line, "coupling: structural substep %.3g s (%u DEM steps, %u to the window of %u)", window,
              steps_per_exchange / substeps, substeps, steps_per_exchange);
@@ -205,11 +206,11 @@ namespace floe::coupling
     if (highest_frequency > 0.0)
       append(line,
                               "; the highest mode kept (%.4g Hz) turns %.3g rad per %s (at most %.3g)", highest_frequency,
-                              turn, substeps > 1 ? "substep" : "window", max_mode_turn_per_window);
+                              turn, unit, max_mode_turn_per_window);
     else if (contact_time < HUGE_VAL)
       append(line,
                               "; the contacts excite the elastic model up to 1 / (2 t_c) = %.4g Hz, which turns %.3g rad per "
-                              "%s", fastest_frequency(), turn, substeps > 1 ? "substep" : "window");
+                              "%s", fastest_frequency(), turn, unit);
     if (!implicit && turn > accurate_turn_per_window) // the lag's error, which iterating removes
       append(line,
                               " (beyond %.3g rad the interface's work is off by about a quarter of the turn: expect %.0f %%)",
@@ -222,7 +223,7 @@ namespace floe::coupling
                                 "; the structure's apparent mass over a %s is %.3g times the ice's in contact (%.3g "
                                 "kg/m^2 on %zu surface vertices in %zu sphere-sized footprints); the staggered contact "
                                 "grows %.3g %% per contact time (at most %.3g %%, ",
-                                substeps > 1 ? "substep" : "window", mass_ratio, ice_areal_mass, contact_vertices,
+                                unit, mass_ratio, ice_areal_mass, contact_vertices,
                                 footprints, 100.0 * growth_per_contact,
                                 100.0 * max_growth_per_contact);
         if (longest_window_steps == 0)

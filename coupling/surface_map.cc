@@ -40,12 +40,18 @@ namespace floe::coupling
     velocity_.at(substep + 1)     = velocity;
   }
 
+  unsigned int
+  SurfaceMap::substep_of(const unsigned int step, const unsigned int n_steps) const
+  {
+    return std::min(substeps() - 1, (step - 1) / (n_steps / substeps()));
+  }
+
   void
   SurfaceMap::motion_at(const unsigned int step, const unsigned int n_steps, std::vector<dem::Vec3> &positions,
                         std::vector<dem::Vec3> &velocities) const
   {
     const unsigned int per_substep = n_steps / substeps();
-    const unsigned int j           = std::min(substeps() - 1, (step - 1) / per_substep); // the step's substep
+    const unsigned int j           = substep_of(step, n_steps);
     const double       along       = static_cast<double>(step - j * per_substep) / per_substep;
     const auto &d0 = displacement_[j], &d1 = displacement_[j + 1], &v0 = velocity_[j], &v1 = velocity_[j + 1];
     positions.resize(rest_.size());
@@ -58,9 +64,10 @@ namespace floe::coupling
   }
 
   void
-  SurfaceMap::add_loads(const std::vector<dem::Vec3> &vertex_loads, const unsigned int substep)
+  SurfaceMap::add_loads(const std::vector<dem::Vec3> &vertex_loads, const unsigned int step,
+                        const unsigned int n_steps)
   {
-    std::vector<dem::Vec3> &sum = load_sum_[substep];
+    std::vector<dem::Vec3> &sum = load_sum_[substep_of(step, n_steps)];
     for (std::size_t v = 0; v < rest_.size(); ++v)
       sum[v] += vertex_loads[v];
   }

@@ -15,9 +15,9 @@
 // vertices, P^T and P) is the structure's own; the barycentric split of a contact onto its
 // triangle's vertices is the DEM wall's. Call order per window: begin_window() with the
 // structure's motion at the window's end (one structural step a window), then per DEM step
-// motion_at() and add_loads(), then window_mean_loads(). The implicit exchange begins a window at the structure's motion at its
-// start (begin_window_at()) and gives each iteration's guess of the motion at the substeps' ends
-// (set_substep_end()).
+// motion_at() and add_loads(), then window_mean_loads(). The implicit exchange begins a window at
+// the structure's motion at its start (begin_window_at()) and gives each iteration's guess of the
+// motion at the substeps' ends (set_substep_end()).
 #include "dem/checkpoint.h"
 #include "dem/vector.h"
 
@@ -51,8 +51,9 @@ namespace floe::coupling
     void motion_at(unsigned int step, unsigned int n_steps, std::vector<dem::Vec3> &positions,
                    std::vector<dem::Vec3> &velocities) const;
 
-    /// Conservative loads: adds one DEM step's vertex loads [N] to the sum of substep @p substep.
-    void add_loads(const std::vector<dem::Vec3> &vertex_loads, unsigned int substep = 0);
+    /// Conservative loads: adds the vertex loads [N] of DEM step @p step (from 1) of the window's
+    /// @p n_steps to the sum of the substep it belongs to.
+    void add_loads(const std::vector<dem::Vec3> &vertex_loads, unsigned int step, unsigned int n_steps);
 
     /// Each substep's mean vertex load over its @p n_steps DEM steps [N]; the sums start again.
     const std::vector<std::vector<dem::Vec3>> &window_mean_loads(unsigned int n_steps);
@@ -66,6 +67,9 @@ namespace floe::coupling
     void archive_state(dem::StateArchive &archive);
 
   private:
+    /// The substep (from 0) DEM step @p step (from 1) of the window's @p n_steps belongs to.
+    unsigned int substep_of(unsigned int step, unsigned int n_steps) const;
+
     std::vector<dem::Vec3>              rest_;
     std::vector<std::vector<dem::Vec3>> load_sum_, mean_load_; ///< per substep
     /// The surface motion at the window's start (0) and at each substep's end (1 to substeps):
