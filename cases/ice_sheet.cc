@@ -1,5 +1,6 @@
 #include "cases/ice_sheet.h"
 
+#include "dem/input_error.h"
 #include "dem/lattice.h"
 
 #include <algorithm>
@@ -253,6 +254,16 @@ namespace floe::cases
       Vec3(back - domain_margin, -0.5 * ice.width - domain_margin, -cone.shaft_depth - domain_margin),
       Vec3(cone.centre.x() + 0.5 * cone.waterline_diameter + downstream,
            0.5 * ice.width + domain_margin, cone.height_above_waterline + domain_margin)};
+    if (ice.window_length > 0.0 && ice.channel_width > 0.0)
+      {
+        // Wide enough that nothing cleared beside the channel could have touched the cone.
+        dem::require_in_range("Ice/channel width (0 for none)", ice.channel_width, "m",
+                              2.0 * cone.radius_at(cone.height_above_waterline), dem::Bound::closed, ice.width,
+                              dem::Bound::closed);
+        parameters.domain->beside_upper_x     = cone.centre.x() + 0.5 * cone.waterline_diameter;
+        parameters.domain->channel_centre_y   = cone.centre.y();
+        parameters.domain->channel_half_width = 0.5 * ice.channel_width;
+      }
     return parameters;
   }
 

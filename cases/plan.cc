@@ -138,10 +138,14 @@ namespace floe::cases
       if (simulation.inflow)
         {
           const dem::InflowParameters &inflow = simulation.inflow->parameters();
+          const dem::DomainBox domain = *ice_system_parameters(scene.run, ice, scene.structure.model.cone).domain;
           std::printf("; back: an inflow boundary feeding a row of %zu particles every %.4g s at the drift speed (the window stays "
-                      "%.4g m long; particles past x = %.4g m, the rubble clearance downstream of the cone's back, are cleared)",
-                      inflow.batch.size(), inflow.period / inflow.drift.speed, ice.window_length,
-                      ice_system_parameters(scene.run, ice, scene.structure.model.cone).domain->upper.x());
+                      "%.4g m long; particles past x = %.4g m, the rubble clearance downstream of the cone's back, are cleared",
+                      inflow.batch.size(), inflow.period / inflow.drift.speed, ice.window_length, domain.upper.x());
+          if (std::isfinite(domain.beside_upper_x))
+            std::printf(", and beside the %.4g m channel, past x = %.4g m, the cone's back", ice.channel_width,
+                        domain.beside_upper_x);
+          std::printf(")");
         }
       else
         std::printf("; back: the pusher strip, %.4g m, drifting with the sheet", ice.pusher_depth);
@@ -160,8 +164,10 @@ namespace floe::cases
     /// feeds drifts on past the cone (beside it, and broken under it) until its front reaches the
     /// clearance line, so the count grows as the ice's length, n (L + min(d, D)) / L with L the
     /// window's length, d the drift and D the front's distance to the clearance line, summed over
-    /// the steps of the drift schedule. (Rubble and the channel the cone cuts change the count by
-    /// a few percent, which this leaves out.)
+    /// the steps of the drift schedule. Where the ice beside the channel is cleared at the cone's
+    /// back, D_b from the front, only the channel's share c of the width grows past it:
+    /// n (L + min(d, D_b) + c (min(d, D) - D_b)^+) / L. (Rubble and the channel the cone cuts
+    /// change the count by a few percent, which this leaves out.)
     ParticleSteps
     expected_particle_steps(const Scene &scene, const Simulation &simulation, const double steps)
     {
@@ -172,11 +178,16 @@ namespace floe::cases
       double front = -HUGE_VAL;
       for (const dem::Vec3 &x : system.particles().position)
         front = std::max(front, x.x());
-      const double clearance =
-        ice_system_parameters(scene.run, scene.ice, scene.structure.model.cone).domain->upper.x();
-      const double             fill  = std::max(0.0, clearance - front);
+      const dem::DomainBox domain =
+        *ice_system_parameters(scene.run, scene.ice, scene.structure.model.cone).domain;
+      const double fill        = std::max(0.0, domain.upper.x() - front);
+      const double beside_fill = std::clamp(domain.beside_upper_x - front, 0.0, fill);
+      const double channel     = std::min(1.0, 2.0 * domain.channel_half_width / scene.ice.width);
       const dem::DriftSchedule drift = scene.ice.drift();
-      const auto count = [&](const double t) { return n * (1.0 + std::min(drift.drift_at(t), fill) / scene.ice.window_length); };
+      const auto               count = [&](const double t) {
+        const double d = std::min(drift.drift_at(t), fill);
+        return n * (1.0 + (std::min(d, beside_fill) + channel * std::max(0.0, d - beside_fill)) / scene.ice.window_length);
+      };
       constexpr int samples = 1000; // the midpoint rule over the run's time
       double        sum     = 0.0;
       for (int k = 0; k < samples; ++k)

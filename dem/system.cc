@@ -98,7 +98,7 @@ namespace floe::dem
             farthest = beyond;
             face     = 2 * axis + side;
           }
-    return static_cast<BoxFace>(face);
+    return farthest > 0.0 ? static_cast<BoxFace>(face) : BoxFace::upper_x; // within the box: past the end beside the channel
   }
 
   void
@@ -121,6 +121,12 @@ namespace floe::dem
                     << ") m along every axis";
             throw InputError(message.str());
           }
+    if (domain && std::isfinite(domain->beside_upper_x))
+      {
+        require_in_range("domain's end beside the channel", domain->beside_upper_x, "m", domain->lower.x(), Bound::open,
+                         domain->upper.x(), Bound::closed);
+        require_positive("domain's channel half width", domain->channel_half_width, "m");
+      }
   }
 
   System::System(ParticleStore particles, MaterialTable materials, const SystemParameters &parameters)

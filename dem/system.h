@@ -20,7 +20,9 @@
 #include "dem/water/water.h"
 
 #include <array>
+#include <cmath>
 #include <iosfwd>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -34,16 +36,30 @@ namespace floe::dem
 
   /// An axis-aligned box; particles whose centre leaves it are dropped and counted by the face
   /// they left through, so that a scene can tell rubble cleared downstream from ice flung out.
+  /// Downstream (+x) the box may end sooner beside a channel along x: centres past
+  /// beside_upper_x farther than channel_half_width from y = channel_centre_y are outside too,
+  /// leaving through upper_x, so that ice passing beside a structure can be cleared before the
+  /// rubble of the channel it cuts. With beside_upper_x infinite (the default) it is the box alone.
   struct DomainBox
   {
-    Vec3 lower; ///< [m]
-    Vec3 upper; ///< [m]
-    bool contains(const Vec3 &x) const
+    Vec3   lower; ///< [m]
+    Vec3   upper; ///< [m]
+    double beside_upper_x     = std::numeric_limits<double>::infinity(); ///< [m]
+    double channel_centre_y   = 0.0;                                      ///< [m]
+    double channel_half_width = std::numeric_limits<double>::infinity(); ///< [m], > 0
+    bool   contains(const Vec3 &x) const
     {
-      return (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all();
+      return (x.array() >= lower.array()).all() && (x.array() <= upper.array()).all() && !beside_channel_past_end(x);
     }
-    /// The face a centre outside the box has left through: the one it lies farthest beyond.
+    /// The face a centre outside the box has left through: the one it lies farthest beyond, or
+    /// upper_x for a centre inside the box but past the end beside the channel.
     BoxFace face_left(const Vec3 &x) const;
+
+  private:
+    bool beside_channel_past_end(const Vec3 &x) const
+    {
+      return x.x() > beside_upper_x && std::abs(x.y() - channel_centre_y) > channel_half_width;
+    }
   };
 
   /// A particle as the domain dropped it: its permanent id, the time, where it was and how it

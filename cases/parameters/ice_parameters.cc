@@ -49,6 +49,11 @@ namespace floe::cases
     prm.declare_entry("rubble clearance", default_text(d.rubble_clearance), Double(0),
                       "with a window: particles (rubble, and the sheet passing beside the cone) this far "
                       "downstream of the cone's back are cleared [m]");
+    prm.declare_entry("channel width", default_text(d.channel_width), Double(0),
+                      "with a window: 0, all the ice goes on to the rubble clearance; > 0 (at least the cone's top "
+                      "diameter, at most the sheet's width), the ice farther than half this from the cone's axis, the "
+                      "sheet passing beside the channel the cone cuts, is cleared as it passes the cone's back, and only "
+                      "the channel goes on to the rubble clearance [m]");
     prm.declare_entry("side boundary", "free", dealii::Patterns::Selection("free|walls|driven"),
                       "the sheet's sides: free; walls (a basin's, with the ice's friction); driven (strips of the "
                       "side strip width prescribed at the drift speed)");
@@ -78,6 +83,7 @@ namespace floe::cases
     pusher_motion = pusher == "floating" ? dem::Motion::pushed : pusher == "plate" ? dem::Motion::plate : dem::Motion::prescribed;
     window_length = prm.get_double("window length");
     rubble_clearance = prm.get_double("rubble clearance");
+    channel_width    = prm.get_double("channel width");
     const std::string sides = prm.get("side boundary");
     side_boundary    = sides == "walls" ? SideBoundary::walls : sides == "driven" ? SideBoundary::driven : SideBoundary::free;
     side_strip_width = prm.get_double("side strip width");
@@ -86,6 +92,10 @@ namespace floe::cases
     if (window_length > 0.0)
       dem::require_in_range("Ice/window length (0 for none)", window_length, "m", 4.0 * pusher_depth,
                             dem::Bound::closed, HUGE_VAL, dem::Bound::open);
+    if (channel_width > 0.0 && window_length == 0.0)
+      throw dem::InputError("parameter 'Ice/channel width' = " + default_text(channel_width) +
+                            " m clears the ice beside a fed window's channel: it needs 'Ice/window length' > 0 "
+                            "(or set it to 0)");
     // At least one period of the lattice along the drift: an inflow's batch is fed inside it.
     dem::require_in_range("Ice/pusher depth (at least the lattice's period along the drift)", pusher_depth, "m",
                           lattice_period(), dem::Bound::closed, 0.5 * sheet_length(), dem::Bound::closed);

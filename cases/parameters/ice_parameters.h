@@ -55,6 +55,9 @@ namespace floe::cases
     double       window_length = 0.0;
     /// With a window: particles this far past the cone's back (downstream, x) are cleared [m].
     double       rubble_clearance = 0.5;
+    /// With a window and > 0: the ice farther than half this from the cone's axis is cleared as
+    /// it passes the cone's back, and only this channel goes on to the rubble clearance [m].
+    double       channel_width = 0.0;
     SideBoundary side_boundary    = SideBoundary::free;
     double       side_strip_width = 0.025; ///< of the driven side strips [m]
     dem::ParallelBondParameters bonds; ///< E and nu are the ice's

@@ -6,6 +6,7 @@
 // is not continued from it nor bonded across the gap.
 #include "cases/ice_sheet.h"
 #include "dem/inflow.h"
+#include "dem/input_error.h"
 #include "dem/system.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
 using namespace floe;
@@ -59,6 +61,19 @@ namespace
     parameters.time_step = dt;
     if (std::isfinite(downstream_x))
       parameters.domain = dem::DomainBox{Vec3(-100.0, -100.0, -100.0), Vec3(downstream_x, 100.0, 100.0)};
+    dem::System system(cases::make_ice_sheet(ice, dry(), cone),
+                       dem::MaterialTable({ice.material}, ice.interaction, ice.contact_law), parameters);
+    system.add_bonds(ice.bonds);
+    system.initialize();
+    return system;
+  }
+
+  /// The same in the scene's own domain (cases::ice_system_parameters), weightless.
+  dem::System
+  scene_ice_system(const cases::IceParameters &ice)
+  {
+    dem::SystemParameters parameters = cases::ice_system_parameters(cases::RunParameters(), ice, cone);
+    parameters.gravity               = Vec3::Zero();
     dem::System system(cases::make_ice_sheet(ice, dry(), cone),
                        dem::MaterialTable({ice.material}, ice.interaction, ice.contact_law), parameters);
     system.add_bonds(ice.bonds);
@@ -400,6 +415,52 @@ TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
     }
   EXPECT_LT(worst_speed, 1e-9);
   EXPECT_LT(std::abs(back - inflow.parameters().release_x + ice.pusher_depth), d + 1e-9);
+}
+
+// With a channel width, the fed sheet passing beside the cone's channel is cleared at the cone's
+// back, and only the channel goes on towards the rubble clearance. After the front has drifted
+// 0.15 m past the cone's back, the intact sheet holds past it just the particles its twin without
+// a channel holds there in the channel, and has dropped, downstream, those its twin holds beside
+// it (less those still within a rebuild's travel of the line). A channel narrower than the cone's
+// top is refused.
+TEST(Inflow, TheSheetBesideTheChannelIsClearedAtTheConesBack)
+{
+  cases::IceParameters ice = windowed_ice(0.4);
+  ice.width                = 1.0;
+  const double cone_back   = cone.centre.x() + 0.5 * cone.waterline_diameter;
+  const double skin        = 0.1 * ice.particle_diameter; // the most a centre moves past a line before a rebuild drops it
+  const double end         = (cone.waterline_diameter + 0.15) / ice.drift_speed;
+  // Past x, in the channel or beside it, of a sheet run to the end with the channel width given.
+  const auto count_past = [&](const dem::System &system, const double x, const bool in_channel) {
+    std::size_t n = 0;
+    for (const Vec3 &c : system.particles().position)
+      n += c.x() > x && (std::abs(c.y() - cone.centre.y()) <= 0.3) == in_channel;
+    return n;
+  };
+  dem::System twin = scene_ice_system(ice);
+  run_to(twin, inflow_of(ice), end);
+  ice.channel_width  = 0.6;
+  dem::System system = scene_ice_system(ice);
+  run_to(system, inflow_of(ice), end);
+
+  EXPECT_EQ(count_past(system, cone_back + skin, false), 0u);
+  EXPECT_GT(count_past(twin, cone_back + skin, true), 20u);
+  EXPECT_EQ(count_past(system, cone_back + skin, true), count_past(twin, cone_back + skin, true));
+  EXPECT_GE(system.n_dropped_particles(), count_past(twin, cone_back + skin, false));
+  EXPECT_LE(system.n_dropped_particles(), count_past(twin, cone_back, false));
+  EXPECT_EQ(system.n_dropped_particles(), system.n_dropped_through(dem::BoxFace::upper_x));
+  EXPECT_EQ(twin.n_dropped_particles(), 0u);
+
+  ice.channel_width = 0.5; // the cone's top is 0.52 m across
+  try
+    {
+      cases::ice_system_parameters(cases::RunParameters(), ice, cone);
+      ADD_FAILURE() << "a channel narrower than the cone was accepted";
+    }
+  catch (const dem::InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Ice/channel width"), std::string::npos) << e.what();
+    }
 }
 
 TEST(Inflow, ARestartGoesOnFeedingAsTheUninterruptedRun)

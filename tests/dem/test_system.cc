@@ -515,3 +515,52 @@ TEST(System, ParticlesLeavingTheDomainAreCountedByTheFaceTheyCross)
   EXPECT_EQ(parameters.domain->face_left(Vec3(0.15, 0.0, 0.36)), BoxFace::upper_z); // 0.06 beyond it, 0.05 beyond +x
   EXPECT_EQ(parameters.domain->face_left(Vec3(-0.25, 0.21, 0.0)), BoxFace::lower_x);
 }
+
+// Beside a channel the domain may end sooner: four spheres drift along +x, two in the channel
+// (|y - 0.1| <= 0.05) and two beside it. Those beside leave as they pass x = 0.2, those in it at
+// the box's end, x = 0.5, all through upper_x; a sphere beyond a side is still counted there.
+TEST(System, TheDomainEndsSoonerBesideItsChannel)
+{
+  DomainBox domain{Vec3(-1.0, -1.0, -1.0), Vec3(0.5, 1.0, 1.0)};
+  domain.beside_upper_x     = 0.2;
+  domain.channel_centre_y   = 0.1;
+  domain.channel_half_width = 0.05;
+  EXPECT_TRUE(domain.contains(Vec3(0.3, 0.14, 0.0)));
+  EXPECT_FALSE(domain.contains(Vec3(0.3, 0.04, 0.0)));
+  EXPECT_TRUE(domain.contains(Vec3(0.19, 0.9, 0.0)));
+  EXPECT_EQ(domain.face_left(Vec3(0.3, 0.04, 0.0)), BoxFace::upper_x);
+  EXPECT_EQ(domain.face_left(Vec3(0.3, 1.2, 0.0)), BoxFace::upper_y);
+
+  ParticleStore p;
+  const double  speed = 1.0; // [m/s]
+  for (const double y : {0.06, 0.14, 0.04, -0.5})
+    p.add(Vec3(0.0, y, 0.0), radius, density, 0, Vec3(speed, 0.0, 0.0));
+  SystemParameters parameters;
+  parameters.gravity   = Vec3::Zero();
+  parameters.time_step = 1.0e-5;
+  parameters.domain    = domain;
+  System system(std::move(p), MaterialTable({ice}, {0.5, 0.3, 0.0}), parameters);
+  system.initialize();
+  while (system.time() < 0.35)
+    system.step();
+  EXPECT_EQ(system.n_dropped_through(BoxFace::upper_x), 2u);
+  ASSERT_EQ(system.particles().size(), 2u);
+  for (const Vec3 &x : system.particles().position)
+    EXPECT_LE(std::abs(x.y() - 0.1), 0.05) << x.transpose();
+  while (system.time() < 0.6)
+    system.step();
+  EXPECT_EQ(system.n_dropped_through(BoxFace::upper_x), 4u);
+  EXPECT_EQ(system.n_dropped_particles(), 4u);
+
+  domain.beside_upper_x = -1.5; // upstream of the box: refused, named
+  parameters.domain     = domain;
+  try
+    {
+      parameters.check();
+      ADD_FAILURE() << "a domain ending beside its channel before it begins was accepted";
+    }
+  catch (const InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("domain's end beside the channel"), std::string::npos) << e.what();
+    }
+}
