@@ -250,17 +250,19 @@ namespace floe::cases
     parameters.max_impact_speed = std::max(min_impact_speed, impact_speed_per_drift_speed * ice.drift_speed);
     const double back = nominal_back(ice, cone);
     const double downstream = ice.window_length > 0.0 ? ice.rubble_clearance : ice.length + domain_margin;
+    const double cone_back  = cone.centre.x() + 0.5 * cone.waterline_diameter;
     parameters.domain = dem::DomainBox{
       Vec3(back - domain_margin, -0.5 * ice.width - domain_margin, -cone.shaft_depth - domain_margin),
-      Vec3(cone.centre.x() + 0.5 * cone.waterline_diameter + downstream,
+      Vec3(cone_back + downstream,
            0.5 * ice.width + domain_margin, cone.height_above_waterline + domain_margin)};
     if (ice.window_length > 0.0 && ice.channel_width > 0.0)
       {
         // Wide enough that nothing cleared beside the channel could have touched the cone.
-        dem::require_in_range("Ice/channel width (0 for none)", ice.channel_width, "m",
+        dem::require_in_range("Ice/channel width (0 for none; from the cone's top diameter to Ice/width)",
+                              ice.channel_width, "m",
                               2.0 * cone.radius_at(cone.height_above_waterline), dem::Bound::closed, ice.width,
                               dem::Bound::closed);
-        parameters.domain->beside_upper_x     = cone.centre.x() + 0.5 * cone.waterline_diameter;
+        parameters.domain->beside_upper_x     = cone_back;
         parameters.domain->channel_centre_y   = cone.centre.y();
         parameters.domain->channel_half_width = 0.5 * ice.channel_width;
       }

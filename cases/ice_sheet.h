@@ -42,7 +42,8 @@ namespace floe::cases
   /// The DEM's settings for that sheet: the run's time step, the impact speed of the Hertz
   /// limit, and the domain outside which a particle is dropped: the sheet's back to one sheet
   /// length past the cone (with an inflow: the rubble clearance past the cone's back, where the
-  /// rubble has left the structure's reach), the cone's depth and height, with a margin.
+  /// rubble has left the structure's reach), the cone's depth and height, with a margin; with a
+  /// channel width, the ice beside the channel ends at the cone's back.
   dem::SystemParameters ice_system_parameters(const RunParameters &run, const IceParameters &ice,
                                               const structure::ConeGeometry &cone);
 

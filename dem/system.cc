@@ -121,7 +121,7 @@ namespace floe::dem
                     << ") m along every axis";
             throw InputError(message.str());
           }
-    if (domain && std::isfinite(domain->beside_upper_x))
+    if (domain && domain->beside_upper_x != std::numeric_limits<double>::infinity()) // -inf and NaN refused too
       {
         require_in_range("domain's end beside the channel", domain->beside_upper_x, "m", domain->lower.x(), Bound::open,
                          domain->upper.x(), Bound::closed);

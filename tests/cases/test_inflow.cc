@@ -418,8 +418,9 @@ TEST(Inflow, AWindowKeepsItsLengthAndParticleCountOverManyRows)
 }
 
 // With a channel width, the fed sheet passing beside the cone's channel is cleared at the cone's
-// back, and only the channel goes on towards the rubble clearance. After the front has drifted
-// 0.15 m past the cone's back, the intact sheet holds past it just the particles its twin without
+// back, and only the channel goes on towards the rubble clearance. After the sheet has drifted the
+// cone's waterline diameter and 0.15 m more (its front about 0.125 m past the cone's back), the
+// intact sheet holds past the back just the particles its twin without
 // a channel holds there in the channel, and has dropped, downstream, those its twin holds beside
 // it (less those still within a rebuild's travel of the line). A channel narrower than the cone's
 // top is refused.
@@ -451,16 +452,18 @@ TEST(Inflow, TheSheetBesideTheChannelIsClearedAtTheConesBack)
   EXPECT_EQ(system.n_dropped_particles(), system.n_dropped_through(dem::BoxFace::upper_x));
   EXPECT_EQ(twin.n_dropped_particles(), 0u);
 
-  ice.channel_width = 0.5; // the cone's top is 0.52 m across
-  try
-    {
-      cases::ice_system_parameters(cases::RunParameters(), ice, cone);
-      ADD_FAILURE() << "a channel narrower than the cone was accepted";
-    }
-  catch (const dem::InputError &e)
-    {
-      EXPECT_NE(std::string(e.what()).find("Ice/channel width"), std::string::npos) << e.what();
-    }
+  for (const double refused : {0.5, 1.1}) // the cone's top is 0.52 m across, the sheet 1 m
+    try
+      {
+        ice.channel_width = refused;
+        cases::ice_system_parameters(cases::RunParameters(), ice, cone);
+        ADD_FAILURE() << "a channel of " << refused << " m was accepted";
+      }
+    catch (const dem::InputError &e)
+      {
+        EXPECT_NE(std::string(e.what()).find("Ice/channel width"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("valid range [0.521"), std::string::npos) << e.what();
+      }
 }
 
 TEST(Inflow, ARestartGoesOnFeedingAsTheUninterruptedRun)

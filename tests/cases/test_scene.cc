@@ -127,6 +127,9 @@ TEST(SceneParameters, ABadValueIsRefusedWithItsNameAndRange)
             std::string::npos);
   EXPECT_EQ(refusal<dem::InputError>("Coupling/steps per exchange=0").find("is now"), std::string::npos);
   // In the pattern but impossible for the model: the solver's check names the parameter and range.
+  const std::string channel = refusal<dem::InputError>("Ice/channel width=0.8"); // without a window
+  EXPECT_NE(channel.find("'Ice/channel width' = 0.8 m"), std::string::npos) << channel;
+  EXPECT_NE(channel.find("needs 'Ice/window length' > 0"), std::string::npos) << channel;
   const std::string pusher = refusal<dem::InputError>("Ice/pusher depth=0.001");
   EXPECT_NE(pusher.find("Ice/pusher depth"), std::string::npos) << pusher;
   EXPECT_NE(pusher.find("valid range"), std::string::npos) << pusher;

@@ -529,6 +529,7 @@ TEST(System, TheDomainEndsSoonerBesideItsChannel)
   EXPECT_FALSE(domain.contains(Vec3(0.3, 0.04, 0.0)));
   EXPECT_TRUE(domain.contains(Vec3(0.19, 0.9, 0.0)));
   EXPECT_EQ(domain.face_left(Vec3(0.3, 0.04, 0.0)), BoxFace::upper_x);
+  EXPECT_EQ(domain.face_left(Vec3(0.3, 0.95, 0.0)), BoxFace::upper_x); // nearer the side than the end, in the box
   EXPECT_EQ(domain.face_left(Vec3(0.3, 1.2, 0.0)), BoxFace::upper_y);
 
   ParticleStore p;
