@@ -5,8 +5,8 @@
 // per window of n DEM steps (n = 1: every step), or with the implicit exchange's substeps k times,
 // and the loop fixes the structure's time step to the window (over k). Serial staggering: at the
 // end of a window the structure advances one window ahead under the window's mean load
-// (SurfaceMap, conservative), and during the next window the DEM sees the surface at the linear interpolation of the structure's motion between the window's
-// ends (SurfaceMap, consistent). That is the explicit exchange, within the stability bound it is
+// (SurfaceMap, conservative), and during the next window the DEM sees the surface at the linear
+// interpolation of the structure's motion between the window's ends (SurfaceMap, consistent). That is the explicit exchange, within the stability bound it is
 // assessed against (coupling_stability.h). The implicit exchange (preCICE's implicit coupling)
 // starts each window with the structure at the window's start: it saves the DEM's state, runs
 // the window against a guess of the surface's motion at its end (first the explicit exchange's),

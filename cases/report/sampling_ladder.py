@@ -20,20 +20,10 @@ import numpy as np
 
 from force_series import complete_rows
 from load_period import periodogram_peaks
+from paired_window import BATCHES, statistics
 
-BATCHES = 8
 COLUMNS = {"Fx": 1, "Fz": 3}
 STATISTICS = ("mean", "std", "max")
-
-
-def batch_estimate(x, statistic):
-    """(value over all of x, its uncertainty from BATCHES batches as the run's own analysis gives
-    it: the standard error of the batch values for the mean and std, the spread of the batch
-    maxima itself for the maximum)."""
-    f = {"mean": np.mean, "std": np.std, "max": np.max}[statistic]
-    values = np.array([f(b) for b in np.array_split(x, BATCHES)])
-    spread = values.std(ddof=1)
-    return float(f(x)), float(spread if statistic == "max" else spread / np.sqrt(BATCHES))
 
 
 def run_rows(folder, multiples):
@@ -50,8 +40,9 @@ def run_rows(folder, multiples):
         r = rows[::k]
         entry = {"interval_s": k * interval, "samples": int(r.shape[0])}
         for name, column in COLUMNS.items():
+            estimates = statistics(r[:, column])  # with the run's own batch uncertainties
             for s in STATISTICS:
-                value, error = batch_estimate(r[:, column], s)
+                value, error = (float(v) for v in estimates[s])
                 reference = every_step[name][s]
                 entry[f"{name}_{s}"] = {"value": value, "uncertainty": error,
                                         "error_percent": 100.0 * (value - reference) / reference}
