@@ -128,7 +128,13 @@ namespace floe::dem
         const double spacing = (x - particles.position[ahead]).norm();
         if (std::abs(spacing - parameters_.period) > named_bond_strain_limit * parameters_.period)
           continue; // the row's back has broken up: there is no row to continue
-        batch.position[j] = 2.0 * x - particles.position[ahead];
+        // One period behind the back along the drift, following the row's last step across it
+        // (sway and heave). Not the row's last spacing along x: a pushed row's x is prescribed, so
+        // a spacing off by a few micrometres (the particle ahead freed and moved by the sheet's
+        // strain) would be copied at every feed and add up, row after row, until the pairs to the
+        // neighbouring rows were too far apart to bond.
+        const Vec3 last_step = x - particles.position[ahead];
+        batch.position[j]    = x + Vec3(-parameters_.period, last_step.y(), last_step.z());
         const Vec3 rigid  = particles.velocity[back] + w.cross(batch.position[j] - x);
         batch.velocity[j] = Vec3(batch.velocity[j].x(), rigid.y(), rigid.z()); // vx: the drift, prescribed
         batch.angular_velocity[j] = w;

@@ -7,23 +7,25 @@
 // pairs to the (k - 1)-th copy (the first to the sheet's back particles) whatever the sheet's
 // strain, as the sheet's own bonds were formed. A clamped (prescribed) row's copy goes to the
 // lattice's place, the drift so far less k p; a pushed row (a floating pusher heaves, sways and
-// pitches with the sheet) or a row behind a plate continues where the row is now: past its back
-// particle by the row's last spacing, moving with it, instead of overlapping it (the plate's face
-// of each of its particles then lies where the particle goes in). The batch's particles are driven
-// (the pusher strip, prescribed, pushed or behind a plate); at each feed the driven particles
-// that have crossed the release line become free, so that the pusher strip stays at the
-// boundary instead of drifting with the sheet; and those that have lost every bond (broken off,
-// rubble) become free at the step their last bond broke: a bond-less particle still driven along
-// the drift is a plough of unbounded mass, which squeezes its neighbours out of the sheet
-// (between two feeds, 0.06 s, a loose pusher particle at the tip of the flexible cone's
+// pitches with the sheet) or a row behind a plate continues where the row is now, moving with its
+// back particle instead of overlapping it: a period behind it along the drift, and across the
+// drift by the row's last step (the plate's face of each of its particles then lies where the
+// particle goes in). Along the drift it takes the period, not the row's last spacing: a pushed
+// row's x is prescribed, so a spacing a few micrometres off would be copied at every feed and add
+// up (23 um a second at 0.14 m/s, past named_bond_strain_limit in 5 s, when it was). The batch's
+// particles are driven (the pusher strip, prescribed, pushed or behind a plate); at each feed the
+// driven particles that have crossed the release line become free, so that the pusher strip
+// stays at the boundary instead of drifting with the sheet; and those that have lost every bond
+// (broken off, rubble) become free at the step their last bond broke: a bond-less particle still
+// driven along the drift is a plough of unbounded mass, which squeezes its neighbours out of the
+// sheet (between two feeds, 0.06 s, a loose pusher particle at the tip of the flexible cone's
 // centre-line crack spun at 68 rad/s and dived at 0.26 m/s, and the window's back broke up round
-// it). A
-// pushed row whose back particles are no longer a period apart (the back broken up) gets the
-// lattice's place, and the system bonds only the pairs within named_bond_strain_limit of
+// it). A pushed row whose back particles are no longer a period apart (the back broken up) gets
+// the lattice's place, and the system bonds only the pairs within named_bond_strain_limit of
 // touching (System::add_particles()). Particles outside the held band across the drift (driven
-// side strips) stay driven. The number fed follows from the system's count of added particles, and the rows'
-// particles from their permanent ids, so a restarted run goes on feeding where the checkpoint
-// left it, with no state of its own.
+// side strips) stay driven. The number fed follows from the system's count of added particles,
+// and the rows' particles from their permanent ids, so a restarted run goes on feeding where the
+// checkpoint left it, with no state of its own.
 #include "dem/drift.h"
 #include "dem/particles.h"
 #include "dem/system.h"

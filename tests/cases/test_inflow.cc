@@ -288,6 +288,47 @@ TEST(Inflow, EveryRowIsBondedToAStrainedSheet)
   EXPECT_TRUE(system.broken_bonds().empty());
 }
 
+TEST(Inflow, ARowsSpacingAlongTheDriftIsNotCarriedFromFeedToFeed)
+{
+  // The particle ahead of one floating pusher row's back stands 0.5 % of a period downstream
+  // (freed by the release line, a running sheet's strain moves it so). Each row fed continues
+  // from the row's back a period behind it along the drift: were the row's spacing copied, its
+  // back would fall behind its neighbours' by 0.5 % of a period at every feed (x is prescribed,
+  // so nothing closes the gap) and after four the pairs to the rows beside it were too far apart
+  // to bond. Over ten rows every bond of every copy is formed, and every fed particle still pushed
+  // is at the lattice's place along x, moved by the drift.
+  const int            rows = 10;
+  cases::IceParameters ice  = windowed_ice(0.4);
+  ice.pusher_motion         = dem::Motion::pushed;
+  dem::System                  system  = ice_system(ice);
+  const dem::Inflow            inflow  = inflow_of(ice);
+  const dem::InflowParameters &fed     = inflow.parameters();
+  const double                 offset  = 0.005 * fed.period;
+  system.particles().position[system.slot_of(fed.next_to_back_ids[0])].x() += offset;
+  run_to(system, inflow, rows * fed.period / ice.drift_speed + 0.5 * system.time_step());
+  ASSERT_EQ(inflow.n_fed(system), rows);
+  EXPECT_EQ(system.n_bonds_refused(), 0u);
+  EXPECT_EQ(system.n_bonds_added(), rows * fed.batch_bonds.size());
+
+  const dem::ParticleStore &p     = system.particles();
+  const std::uint32_t       first = p.next_id() - system.n_particles_added();
+  double                    worst = 0.0;
+  std::size_t               n_pushed = 0;
+  for (int k = 0; k < rows; ++k)
+    for (std::size_t j = 0; j < fed.batch.size(); ++j)
+      {
+        const std::uint32_t slot = system.slot_of(first + k * fed.batch.size() + j);
+        ASSERT_NE(slot, dem::invalid_slot);
+        if (p.motion[slot] != dem::Motion::pushed)
+          continue; // released: the sheet's strain moves it
+        ++n_pushed;
+        const double lattice_x = fed.batch.position[j].x() + ice.drift_speed * system.time() - k * fed.period;
+        worst                  = std::max(worst, std::abs(p.position[slot].x() - lattice_x));
+      }
+  EXPECT_GE(n_pushed, fed.batch.size());
+  EXPECT_LT(worst, 1e-3 * offset);
+}
+
 TEST(Inflow, ARowWhoseBackHasBrokenOffIsNeitherContinuedNorBondedAcrossTheGap)
 {
   // A back particle of a floating pusher's row breaks off and sinks before the next feed. The
