@@ -87,9 +87,9 @@ namespace floe::dem
           x.x() += drift - k * p.period;
         for (Vec3 &v : batch.velocity)
           v = Vec3(p.drift.speed_at(system.time()), 0.0, 0.0);
-        continue_rows(system, k, batch);
         for (std::size_t j = 0; j < batch.size(); ++j)
-          batch.drive(j, batch.motion[j]); // a plate's face where its particle goes in
+          batch.drive(j, batch.motion[j]); // a plate's face at the lattice's place: it moves with the drift
+        continue_rows(system, k, batch);
         std::vector<BondedPair> pairs;
         pairs.reserve(p.batch_bonds.size());
         for (const auto &[a, b] : p.batch_bonds)
@@ -115,6 +115,10 @@ namespace floe::dem
   {
     const ParticleStore &particles = system.particles();
     const std::uint32_t  n         = batch.size();
+    // The rows to continue (by their back particles' slots) and their last steps across the drift.
+    std::vector<std::uint32_t> back_of(n, invalid_slot);
+    Vec3                       mean_step = Vec3::Zero();
+    std::size_t                n_rows    = 0;
     for (std::uint32_t j = 0; j < n; ++j)
       {
         if (batch.motion[j] != Motion::pushed && batch.motion[j] != Motion::plate)
@@ -124,19 +128,30 @@ namespace floe::dem
                                                           : id_of(system, k - 1, n + j));
         if (back == invalid_slot || ahead == invalid_slot)
           continue;
-        const Vec3 &x = particles.position[back], &w = particles.angular_velocity[back];
-        const double spacing = (x - particles.position[ahead]).norm();
+        const Vec3   last_step = particles.position[back] - particles.position[ahead];
+        const double spacing   = last_step.norm();
         if (std::abs(spacing - parameters_.period) > named_bond_strain_limit * parameters_.period)
           continue; // the row's back has broken up: there is no row to continue
-        // One period behind the back along the drift, following the row's last step across it
-        // (sway and heave). Not the row's last spacing along x: a pushed row's x is prescribed, so
-        // a spacing off by a few micrometres (the particle ahead freed and moved by the sheet's
-        // strain) would be copied at every feed and add up, row after row, until the pairs to the
-        // neighbouring rows were too far apart to bond.
-        const Vec3 last_step = x - particles.position[ahead];
-        batch.position[j]    = x + Vec3(-parameters_.period, last_step.y(), last_step.z());
-        const Vec3 rigid  = particles.velocity[back] + w.cross(batch.position[j] - x);
-        batch.velocity[j] = Vec3(batch.velocity[j].x(), rigid.y(), rigid.z()); // vx: the drift, prescribed
+        back_of[j] = back;
+        mean_step += last_step;
+        ++n_rows;
+      }
+    if (n_rows == 0)
+      return;
+    // Every row steps on as the back does on average (a rigid motion of the back gives each row
+    // the same step): one row's own step, once off, would be copied into every row fed after it.
+    // Along the drift the step is the period, whatever the rows' spacing.
+    mean_step /= n_rows;
+    const Vec3 step(-parameters_.period, mean_step.y(), mean_step.z());
+    for (std::uint32_t j = 0; j < n; ++j)
+      {
+        const std::uint32_t back = back_of[j];
+        if (back == invalid_slot)
+          continue;
+        const Vec3 &x = particles.position[back], &w = particles.angular_velocity[back];
+        batch.position[j] = x + step;
+        const Vec3 rigid  = particles.velocity[back] + w.cross(step);
+        batch.velocity[j] = Vec3(batch.velocity[j].x(), rigid.y(), rigid.z()); // vx: the drift's
         batch.angular_velocity[j] = w;
       }
   }

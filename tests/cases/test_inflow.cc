@@ -3,7 +3,9 @@
 // a load to its pusher as that sheet does; a window keeps its particle count within one row's
 // worth over several window lengths of drift, intact and drifting as one; a restart goes on
 // feeding as the uninterrupted run does (with a floating pusher); a row whose back has broken off
-// is not continued from it nor bonded across the gap.
+// is not continued from it nor bonded across the gap; a fed row steps on from its back by the
+// period along the drift and by the back's mean step across it, so that a row's spacing or kink,
+// once off, is not copied feed after feed.
 #include "cases/ice_sheet.h"
 #include "dem/inflow.h"
 #include "dem/input_error.h"
@@ -290,13 +292,13 @@ TEST(Inflow, EveryRowIsBondedToAStrainedSheet)
 
 TEST(Inflow, ARowsSpacingAlongTheDriftIsNotCarriedFromFeedToFeed)
 {
-  // The particle ahead of one floating pusher row's back stands 0.5 % of a period downstream
-  // (freed by the release line, a running sheet's strain moves it so). Each row fed continues
-  // from the row's back a period behind it along the drift: were the row's spacing copied, its
-  // back would fall behind its neighbours' by 0.5 % of a period at every feed (x is prescribed,
-  // so nothing closes the gap) and after four the pairs to the rows beside it were too far apart
-  // to bond. Over ten rows every bond of every copy is formed, and every fed particle still pushed
-  // is at the lattice's place along x, moved by the drift.
+  // The particle ahead of one floating pusher row's back stands 0.5 % of a period downstream (in
+  // a running sheet, freed and moved by the sheet's strain; here moved by hand). Each row fed
+  // continues from the row's back a period behind it along the drift: were the row's spacing
+  // copied, its back would fall behind its neighbours' by 0.5 % of a period at every feed (x is
+  // prescribed, so nothing closes the gap) and from the fourth feed the pairs to the rows beside
+  // it would be too far apart to bond. Over ten rows every bond of every copy is formed, and every
+  // fed particle still pushed is at the lattice's place along x, moved by the drift.
   const int            rows = 10;
   cases::IceParameters ice  = windowed_ice(0.4);
   ice.pusher_motion         = dem::Motion::pushed;
@@ -327,6 +329,46 @@ TEST(Inflow, ARowsSpacingAlongTheDriftIsNotCarriedFromFeedToFeed)
       }
   EXPECT_GE(n_pushed, fed.batch.size());
   EXPECT_LT(worst, 1e-3 * offset);
+}
+
+TEST(Inflow, AKinkInOneRowsBackIsNotExtendedIntoTheFedRow)
+{
+  // Just before the first feed, the particle ahead of one floating pusher row's back is moved
+  // 0.5 % of a period across the drift and up: that row's last step is off, the others' are
+  // the lattice's. The fed rows step on as the back does on average, so each fed particle lies
+  // a period behind its own back along x and within a fraction of the kink of it across x.
+  // Continued by its own step, the kinked row's fed particle would be off by the whole kink
+  // (bonded unstrained there, copied at every feed after).
+  cases::IceParameters ice = windowed_ice(0.4);
+  ice.pusher_motion        = dem::Motion::pushed;
+  dem::System                  system = ice_system(ice);
+  const dem::Inflow            inflow = inflow_of(ice);
+  const dem::InflowParameters &fed    = inflow.parameters();
+  const double                 kink   = 0.005 * fed.period;
+  while (fed.drift.drift_at(system.time() + system.time_step()) < fed.period)
+    {
+      system.step();
+      inflow.feed(system);
+    }
+  ASSERT_EQ(inflow.n_fed(system), 0u);
+  system.particles().position[system.slot_of(fed.next_to_back_ids[0])] += Vec3(0.0, kink, kink);
+  system.step();
+  inflow.feed(system);
+  ASSERT_EQ(inflow.n_fed(system), 1u);
+
+  const dem::ParticleStore &p     = system.particles();
+  const std::uint32_t       first = p.next_id() - system.n_particles_added();
+  double                    worst = 0.0;
+  for (std::size_t j = 0; j < fed.batch.size(); ++j)
+    {
+      const std::uint32_t slot = system.slot_of(first + j), back = system.slot_of(fed.back_ids[j]);
+      ASSERT_NE(slot, dem::invalid_slot);
+      const Vec3 off = p.position[slot] - p.position[back];
+      EXPECT_NEAR(off.x(), -fed.period, 1e-9 * fed.period);
+      worst = std::max({worst, std::abs(off.y()), std::abs(off.z())});
+    }
+  EXPECT_LT(worst, 0.25 * kink);
+  EXPECT_EQ(system.n_bonds_refused(), 0u);
 }
 
 TEST(Inflow, ARowWhoseBackHasBrokenOffIsNeitherContinuedNorBondedAcrossTheGap)
