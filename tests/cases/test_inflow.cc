@@ -290,7 +290,25 @@ TEST(Inflow, EveryRowIsBondedToAStrainedSheet)
   EXPECT_TRUE(system.broken_bonds().empty());
 }
 
-TEST(Inflow, ARowsSpacingAlongTheDriftIsNotCarriedFromFeedToFeed)
+/// A windowed sheet behind a floating pusher, dry and weightless, with its inflow.
+class FloatingPusherInflow : public testing::Test
+{
+protected:
+  static cases::IceParameters
+  floating_ice()
+  {
+    cases::IceParameters ice = windowed_ice(0.4);
+    ice.pusher_motion        = dem::Motion::pushed;
+    return ice;
+  }
+
+  const cases::IceParameters   ice    = floating_ice();
+  dem::System                  system = ice_system(ice);
+  const dem::Inflow            inflow = inflow_of(ice);
+  const dem::InflowParameters &fed    = inflow.parameters();
+};
+
+TEST_F(FloatingPusherInflow, ARowsSpacingAlongTheDriftIsNotCarriedFromFeedToFeed)
 {
   // The particle ahead of one floating pusher row's back stands 0.5 % of a period downstream (in
   // a running sheet, freed and moved by the sheet's strain; here moved by hand). Each row fed
@@ -299,13 +317,8 @@ TEST(Inflow, ARowsSpacingAlongTheDriftIsNotCarriedFromFeedToFeed)
   // prescribed, so nothing closes the gap) and from the fourth feed the pairs to the rows beside
   // it would be too far apart to bond. Over ten rows every bond of every copy is formed, and every
   // fed particle still pushed is at the lattice's place along x, moved by the drift.
-  const int            rows = 10;
-  cases::IceParameters ice  = windowed_ice(0.4);
-  ice.pusher_motion         = dem::Motion::pushed;
-  dem::System                  system  = ice_system(ice);
-  const dem::Inflow            inflow  = inflow_of(ice);
-  const dem::InflowParameters &fed     = inflow.parameters();
-  const double                 offset  = 0.005 * fed.period;
+  const int    rows   = 10;
+  const double offset = 0.005 * fed.period;
   system.particles().position[system.slot_of(fed.next_to_back_ids[0])].x() += offset;
   run_to(system, inflow, rows * fed.period / ice.drift_speed + 0.5 * system.time_step());
   ASSERT_EQ(inflow.n_fed(system), rows);
@@ -331,7 +344,7 @@ TEST(Inflow, ARowsSpacingAlongTheDriftIsNotCarriedFromFeedToFeed)
   EXPECT_LT(worst, 1e-3 * offset);
 }
 
-TEST(Inflow, AKinkInOneRowsBackIsNotExtendedIntoTheFedRow)
+TEST_F(FloatingPusherInflow, AKinkInOneRowsBackIsNotExtendedIntoTheFedRow)
 {
   // Just before the first feed, the particle ahead of one floating pusher row's back is moved
   // 0.5 % of a period across the drift and up: that row's last step is off, the others' are
@@ -339,12 +352,7 @@ TEST(Inflow, AKinkInOneRowsBackIsNotExtendedIntoTheFedRow)
   // a period behind its own back along x and within a fraction of the kink of it across x.
   // Continued by its own step, the kinked row's fed particle would be off by the whole kink
   // (bonded unstrained there, copied at every feed after).
-  cases::IceParameters ice = windowed_ice(0.4);
-  ice.pusher_motion        = dem::Motion::pushed;
-  dem::System                  system = ice_system(ice);
-  const dem::Inflow            inflow = inflow_of(ice);
-  const dem::InflowParameters &fed    = inflow.parameters();
-  const double                 kink   = 0.005 * fed.period;
+  const double kink = 0.005 * fed.period;
   while (fed.drift.drift_at(system.time() + system.time_step()) < fed.period)
     {
       system.step();
