@@ -11,20 +11,17 @@ the rearmost pushed particle's x (which is the lattice's place: the sheet's back
 prints, per frame of each run's particles/ series (its times from particles.pvd), the number of pushed particles, the largest and the rms offset [um] and how many stand
 more than 1 % of the period off (the bonding limit of a pair, for touching spheres of diameter p).
 """
+import os
 import sys
-import xml.etree.ElementTree as ET
 
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "report"))
+from pieces import frames  # noqa: E402  (the run's particles.pvd as [(time, path)])
+
 PUSHED = 2  # dem::Motion::pushed, as the particle frames write it
-
-
-def frames(run):
-    tree = ET.parse(f"{run}/particles.pvd")
-    for d in tree.iter("DataSet"):
-        yield float(d.get("timestep")), f"{run}/{d.get('file')}"
 
 
 def offsets(path, period):
