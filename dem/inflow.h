@@ -23,8 +23,9 @@
 // two feeds, 0.06 s, a loose pusher particle at the tip of the flexible cone's centre-line crack
 // spun at 68 rad/s and dived at 0.26 m/s, and the window's back broke up round it). A pushed or
 // plate row whose back particles are no longer a period apart (the back broken up) gets the
-// lattice's place, and the system bonds only the pairs within named_bond_strain_limit of touching
-// (System::add_particles()). Particles outside the held band across the drift (driven side strips)
+// lattice's place, and the system bonds only the pairs near touching (within named_bond_strain_limit
+// overlapping, named_bond_gap_limit apart: System::add_particles()). Particles outside the held
+// band across the drift (driven side strips)
 // stay driven. The number fed follows from the system's count of added particles, and the rows'
 // particles from their permanent ids, so a restarted run goes on feeding where the checkpoint left
 // it, with no state of its own.

@@ -270,11 +270,12 @@ namespace floe::dem
         // pairs are apart by more than its formation gap, and some overlap.
         const double sum_radii = particles_.radius[i] + particles_.radius[j];
         const double distance  = (particles_.position[j] - particles_.position[i]).norm();
-        if (std::abs(distance - sum_radii) <= named_bond_strain_limit * sum_radii)
+        const double gap_strain = distance / sum_radii - 1.0;
+        if (gap_strain >= -named_bond_strain_limit && gap_strain <= named_bond_gap_limit)
           bonds_.add(i, j, particles_, bond_model_->parameters());
         else
           refused_bonds_.push_back(
-            {a, b, time_, 0.5 * (particles_.position[i] + particles_.position[j]), distance / sum_radii - 1.0});
+            {a, b, time_, 0.5 * (particles_.position[i] + particles_.position[j]), gap_strain});
       }
     n_bonds_added_ += bonds_.size() - n_before;
     std::vector<std::uint32_t> same_slots(particles_.size());

@@ -122,13 +122,23 @@ namespace floe::dem
   using BondedPair = std::array<std::uint32_t, 2>;
 
   /// A pair named for a bond by System::add_particles() is bonded only where its two spheres
-  /// touch to within this fraction of the sum of their radii, apart or overlapping [-]. An
-  /// intact sheet's bonds are strained far less (their failure strain sigma_max / E is about
-  /// 1e-5 in the study's ice), so a pair further off is no longer the lattice's pair: its row has
-  /// broken up. Formed unstrained across that distance, the bond's shear stiffness would act on
-  /// a lever of its length, making a rotational mode stiffer than any of the lattice's by the
-  /// ratio of the lengths, past the time step's bound.
+  /// overlap by no more than this fraction of the sum of their radii [-] (apart: see
+  /// named_bond_gap_limit); a fed particle overlapping a sphere by more is not put in. An intact
+  /// sheet's bonds are strained far less (their failure strain sigma_max / E is about 1e-5 in
+  /// the study's ice). A pair far off is no longer the lattice's pair: its row has broken up; a
+  /// bond formed unstrained across that distance would be a lever of its length, its rotational
+  /// mode stiffer than any of the lattice's by the ratio of the lengths, past the step's bound.
   constexpr double named_bond_strain_limit = 0.01;
+
+  /// A named pair whose spheres are apart (not overlapping) is bonded up to this fraction of the
+  /// sum of their radii [-]: a crack that has run to the inflow's boundary holds its sides a
+  /// little apart (1.1 to 2.4 % in the walled 2 m window at 0.14 m/s, one pair of each fed row);
+  /// refusing the pairs across it cut the crack into every fed row, whatever its loads. Fed ice
+  /// is intact: a crack runs on into it only by breaking its bonds (in the soft cone's window,
+  /// rows bonded across a crack opening under tension broke again within 0.05 s). A bond 5 %
+  /// longer is 5 % stiffer on its lever, its mode about 2.5 % higher, inside the step's margin
+  /// (the levers that made a window unstable were 5 to 87 cm, across a broken-up back).
+  constexpr double named_bond_gap_limit = 0.05;
 
   class System
   {
@@ -162,7 +172,8 @@ namespace floe::dem
     /// ids, old or new), each unstrained at the pair's present distance. The pairs are named
     /// rather than found by the formation gap: a running sheet is strained, and a gap of its
     /// strain would leave bonds out. A pair with a particle no longer in the system, or whose
-    /// spheres are not within named_bond_strain_limit of touching, is refused (counted by
+    /// spheres overlap by more than named_bond_strain_limit or are apart by more than
+    /// named_bond_gap_limit of the sum of their radii, is refused (counted by
     /// n_bonds_refused(), listed by refused_bonds()). Their forces count from the next step. After initialize(); they
     /// must be of the scene's materials, and of a size the scene's time step allows (the step is
     /// not checked again). A particle of the batch whose place is taken (a sphere

@@ -1,7 +1,8 @@
 #pragma once
 // Where the inflow could not join the ice it feeds. Each fed row comes with the pairs it is to be
-// bonded by; the System refuses a pair whose spheres are not within named_bond_strain_limit of
-// touching, or one of whose particles is not in the system (left out, its place taken, or gone),
+// bonded by; the System refuses a pair whose spheres overlap by more than named_bond_strain_limit
+// or are apart by more than named_bond_gap_limit of the sum of their radii, or one of whose
+// particles is not in the system (left out, its place taken, or gone),
 // and keeps a record of it (dem::RefusedBond). This monitor writes that record to
 // refused_bonds.csv, one row per pair in the order they were refused (t_s, x_m, y_m, z_m: the
 // pair's midpoint, or the particle there is; particle_a, particle_b: permanent ids; gap_strain:

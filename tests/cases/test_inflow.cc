@@ -3,7 +3,9 @@
 // a load to its pusher as that sheet does; a window keeps its particle count within one row's
 // worth over several window lengths of drift, intact and drifting as one; a restart goes on
 // feeding as the uninterrupted run does (with a floating pusher); a row whose back has broken off
-// is not continued from it nor bonded across the gap; a fed row steps on from its back by the
+// is not continued from it nor bonded across the gap, but a crack run to the back a little open
+// (up to dem::named_bond_gap_limit) is bonded across in the fed row; a fed row steps on from its
+// back by the
 // period along the drift and by the back's mean step across it, so that a row's spacing or kink,
 // once off, is not copied feed after feed.
 #include "cases/ice_sheet.h"
@@ -146,6 +148,15 @@ namespace
       if (p.motion[i] == dem::Motion::prescribed)
         sum += p.force[i];
     return sum;
+  }
+
+  /// Bond @p b's rest length over its particles' radii, less one: how far apart it was formed.
+  double
+  bond_gap(const dem::System &system, const std::size_t b)
+  {
+    const dem::ParticleStore &p     = system.particles();
+    const dem::BondStore     &bonds = system.bonds();
+    return 1.0 / (bonds.inverse_length[b] * (p.radius[bonds.first[b]] + p.radius[bonds.second[b]])) - 1.0;
   }
 
   /// A load of @p load [N] in all on the particles of the sheet's front column (of spheres of
@@ -302,6 +313,48 @@ protected:
     return ice;
   }
 
+  /// Runs the system to the last step before the first feed.
+  void
+  run_to_just_before_the_first_feed()
+  {
+    while (fed.drift.drift_at(system.time() + system.time_step()) < fed.period)
+      {
+        system.step();
+        inflow.feed(system);
+      }
+    ASSERT_EQ(inflow.n_fed(system), 0u);
+  }
+
+  /// Moves every particle beyond y = 0 (a line between two rows, 5.7 mm from the nearest) by
+  /// @p opening [m] across the drift, just before the first feed, and feeds: a crack along the
+  /// drift run to the back, its sides that far apart. Every row's last step stays the lattice's;
+  /// the pairs across the line in a layer open by cos 30 deg of it, those between layers by 0.58.
+  void
+  feed_across_a_crack_along_the_drift(const double opening)
+  {
+    run_to_just_before_the_first_feed();
+    for (Vec3 &x : system.particles().position)
+      if (x.y() > 0.0)
+        x.y() += opening;
+    system.step();
+    inflow.feed(system);
+    ASSERT_EQ(inflow.n_fed(system), 1u);
+  }
+
+  /// The largest bond_gap() of the bonds formed by the feeds.
+  double
+  largest_fed_bond_gap() const
+  {
+    const dem::ParticleStore &p     = system.particles();
+    const dem::BondStore     &bonds = system.bonds();
+    const std::uint32_t       first = p.next_id() - system.n_particles_added();
+    double                    largest = -HUGE_VAL;
+    for (std::size_t b = 0; b < bonds.size(); ++b)
+      if (p.id[bonds.first[b]] >= first || p.id[bonds.second[b]] >= first)
+        largest = std::max(largest, bond_gap(system, b));
+    return largest;
+  }
+
   const cases::IceParameters   ice    = floating_ice();
   dem::System                  system = ice_system(ice);
   const dem::Inflow            inflow = inflow_of(ice);
@@ -353,12 +406,7 @@ TEST_F(FloatingPusherInflow, AKinkInOneRowsBackIsNotExtendedIntoTheFedRow)
   // Continued by its own step, the kinked row's fed particle would be off by the whole kink
   // (bonded unstrained there, copied at every feed after).
   const double kink = 0.005 * fed.period;
-  while (fed.drift.drift_at(system.time() + system.time_step()) < fed.period)
-    {
-      system.step();
-      inflow.feed(system);
-    }
-  ASSERT_EQ(inflow.n_fed(system), 0u);
+  run_to_just_before_the_first_feed();
   system.particles().position[system.slot_of(fed.next_to_back_ids[0])] += Vec3(0.0, kink, kink);
   system.step();
   inflow.feed(system);
@@ -377,6 +425,34 @@ TEST_F(FloatingPusherInflow, AKinkInOneRowsBackIsNotExtendedIntoTheFedRow)
     }
   EXPECT_LT(worst, 0.25 * kink);
   EXPECT_EQ(system.n_bonds_refused(), 0u);
+}
+
+TEST_F(FloatingPusherInflow, ACrackRunToTheBackIsBondedAcrossInTheFedRow)
+{
+  // The sides of a crack that has reached the back stand 2 % of the spheres' diameter apart
+  // (the walled 2 m window at 0.14 m/s held its centre-line crack 1.1 to 2.4 % open): the pairs
+  // across it are 1.7 and 1.2 % apart. The fed row is intact ice: it is bonded across the crack,
+  // each pair unstrained at its distance (whether those bonds hold is the loads' to decide).
+  // With bonds only within 1 % of touching, the pairs across were refused at every feed, and the
+  // crack was cut into every fed row.
+  feed_across_a_crack_along_the_drift(0.02 * ice.particle_diameter);
+  EXPECT_EQ(system.n_bonds_refused(), 0u);
+  EXPECT_EQ(system.n_bonds_added(), fed.batch_bonds.size());
+  EXPECT_GT(largest_fed_bond_gap(), 0.015); // the bonds across the crack: it was fed across
+  EXPECT_LE(largest_fed_bond_gap(), dem::named_bond_gap_limit);
+}
+
+TEST_F(FloatingPusherInflow, ACrackOpenPastTheGapLimitRefusesThePairsAcrossIt)
+{
+  // 7 % apart: the pairs across the crack within a layer (6.1 %) are past named_bond_gap_limit
+  // and refused, those between the layers (4.1 %) bonded; none bonded past it.
+  feed_across_a_crack_along_the_drift(0.07 * ice.particle_diameter);
+  ASSERT_GT(system.n_bonds_refused(), 0u);
+  EXPECT_EQ(system.n_bonds_added() + system.n_bonds_refused(), fed.batch_bonds.size());
+  for (const dem::RefusedBond &refused : system.refused_bonds())
+    EXPECT_GT(refused.gap_strain, dem::named_bond_gap_limit);
+  EXPECT_GT(largest_fed_bond_gap(), 0.03);
+  EXPECT_LE(largest_fed_bond_gap(), dem::named_bond_gap_limit);
 }
 
 TEST(Inflow, ARowWhoseBackHasBrokenOffIsNeitherContinuedNorBondedAcrossTheGap)
@@ -416,8 +492,8 @@ TEST(Inflow, ARowWhoseBackHasBrokenOffIsNeitherContinuedNorBondedAcrossTheGap)
   const dem::BondStore &bonds = system.bonds();
   for (std::size_t b = 0; b < bonds.size(); ++b)
     {
-      const double sum_radii = p.radius[bonds.first[b]] + p.radius[bonds.second[b]];
-      EXPECT_NEAR(1.0 / bonds.inverse_length[b], sum_radii, dem::named_bond_strain_limit * sum_radii)
+      const double gap = bond_gap(system, b);
+      EXPECT_TRUE(gap >= -dem::named_bond_strain_limit && gap <= dem::named_bond_gap_limit) << gap
         << "bond " << b << " between particles " << p.id[bonds.first[b]] << " and " << p.id[bonds.second[b]];
     }
 }
