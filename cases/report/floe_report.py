@@ -19,9 +19,10 @@ summary.json (the run's own analysis wrote it) or its scene.prm; the figures dra
 
 Given several folders it also writes, in the -o folder (default report/), across_runs.md with
 statistics_vs_speed.png (Fig. 15) and frequency_vs_speed.png, and across_runs.json. The numbers
-computed here are the highest peak of each run's Fx periodogram over its analysis window and the
-load cycles it gives in the window (load_period.py, from forces.csv), the slope k of the ice-load
-frequency against the drift speed, f = k v, fitted through the origin by weighted least squares,
+computed here are the highest peak of each run's Fx periodogram over its analysis window, its
+chance under red noise, and the load cycles it gives in the window (load_period.py, from
+forces.csv), the slope k of the ice-load frequency against the drift speed, f = k v, fitted through
+the origin by weighted least squares (the periodogram's over the runs whose peak is significant),
 and, where flexible runs have a rigid run at the
 same drift speed beside them, the load's dynamic amplification (the flexible run's Fx statistics
 over the rigid one's); lock_in.png then shows the lock-in indicator over the drift speed and load_spectra.png each
@@ -45,7 +46,7 @@ import matplotlib.pyplot as plt  # noqa: E402 (after the backend is chosen)
 import numpy as np  # noqa: E402
 
 from force_series import open_series, series_path  # noqa: E402
-from load_period import load_cycle  # noqa: E402
+from load_period import SIGNIFICANCE_LEVEL, is_significant, load_cycle  # noqa: E402
 
 COMPONENTS = ("Fx", "Fy", "Fz")
 STATISTICS = ("max", "min", "mean", "std")
@@ -202,8 +203,14 @@ class Run:
     def periodogram_frequency(self):
         """The highest peak of Fx's periodogram over the analysis window, from forces.csv
         (load_period.py), with half its resolution (1 / the window) as its uncertainty, as an
-        estimate; None without a window, a drift speed, forces or 16 rows of them in the window."""
+        estimate, and its chance under red noise over the band (p_global); None without a window,
+        a drift speed, forces or 16 rows of them in the window."""
         return self._periodogram_frequency
+
+    def significant_periodogram_frequency(self):
+        """periodogram_frequency() where its peak stands out of red noise (load_period.py), else None."""
+        p = self.periodogram_frequency()
+        return p if p and is_significant(p["p_global"]) else None
 
     @functools.cached_property
     def _periodogram_frequency(self):
@@ -214,7 +221,8 @@ class Run:
             p = load_cycle(forces["t_s"], forces["Fx_N"], start, speed)
         except ValueError:  # a window too short for a periodogram
             return None
-        return {"value": p["frequency_Hz"], "uncertainty": p["resolution_Hz"] / 2}
+        return {"value": p["frequency_Hz"], "uncertainty": p["resolution_Hz"] / 2,
+                "p_global": p["significance"]["p_global"]}
 
     def load_cycles(self):
         """The load cycles in the analysis window: its length times the periodogram's frequency."""
@@ -602,6 +610,10 @@ def frequency_section(run):
         rows.append(("dominant frequency of Fx (Welch)",
                      f"{number(dominant['value'])} (resolution {number(spectra['resolution_Hz'], 3)})",
                      per_speed(dominant, run.drift_speed)))
+    periodogram = run.periodogram_frequency()
+    if periodogram:
+        rows.append(("highest peak of Fx's periodogram over the window (± resolution/2; its chance under red "
+                     f"noise {chance_text(periodogram)})", estimate(periodogram), per_speed(periodogram, run.drift_speed)))
     events_f = run.events_frequency()
     if events_f:
         rows.append((f"breaking events in Fx ({number(events['count'])})", estimate(events_f),
@@ -788,8 +800,8 @@ def frequency_points(runs, which):
 FREQUENCIES = (("dominant frequency of Fx (Welch; ± resolution/2)", Run.dominant_frequency, "o", "tab:blue",
                 "dominant"),
                ("frequency of the breaking events in Fx", Run.events_frequency, "s", "tab:orange", "events"),
-               ("highest peak of Fx's periodogram over the window (± resolution/2)", Run.periodogram_frequency, "D",
-                "tab:green", "periodogram"))
+               ("highest peak of Fx's periodogram over the window (± resolution/2), significant against red noise",
+                Run.significant_periodogram_frequency, "D", "tab:green", "periodogram"))
 
 
 def plot_frequency_vs_speed(runs, folder, fits):
@@ -807,6 +819,11 @@ def plot_frequency_vs_speed(runs, folder, fits):
         if fit:
             ax.plot(line, fit[0] * line, color=colour, lw=1,
                     label=f"fit to the {short}: k = {number(fit[0], 3)} ± {number(fit[1], 2)} Hz per m/s")
+    v, f, sigma = frequency_points([r for r in runs if not r.significant_periodogram_frequency()],
+                                   Run.periodogram_frequency)
+    if v.size:
+        cycle.errorbar(v, f, yerr=sigma, fmt="D", mfc="none", color="tab:green", capsize=3,
+                       label="highest peak of Fx's periodogram, not significant against red noise (not fitted)")
     cycle.plot(line, MODEL_TESTS_HZ_PER_M_S * line, "k--", lw=1, label=f"model tests: {MODEL_TESTS_HZ_PER_M_S} Hz per m/s")
     cycle.plot(line, STUDY_DEM_HZ_PER_M_S * line, "k:", lw=1, label=f"study's DEM: {STUDY_DEM_HZ_PER_M_S} Hz per m/s")
     cycle.set_title("The load cycle")
@@ -856,16 +873,26 @@ def runs_table(runs, folder):
         rows.append([link, number(r.drift_speed)] + stats + [estimate(r.dominant_frequency()),
                                                               estimate(r.events_frequency()),
                                                               estimate(r.periodogram_frequency()),
+                                                              chance_text(r.periodogram_frequency()),
                                                               number(r.load_cycles(), 3)])
     header = ["run", "v [m/s]", "Fx mean [N]", "Fx std [N]", "Fx max [N]", "Fz mean [N]", "Fz std [N]",
               "Fz max [N]", "dominant f ± resolution/2 [Hz]", "events f [Hz]", "periodogram f ± resolution/2 [Hz]",
-              "load cycles in the window"]
+              "its chance under red noise", "load cycles in the window"]
     return table(header, rows)
+
+
+def chance_text(periodogram):
+    """The periodogram peak's global chance under red noise, and whether it is significant."""
+    if not periodogram:
+        return "–"
+    p = periodogram["p_global"]
+    return f"{number(p, 2)} ({'significant' if is_significant(p) else 'not significant'})"
 
 
 def fit_text(label, fit):
     if not fit:
-        return f"- {label}: no run has both a drift speed and this frequency with an uncertainty: no fit."
+        return (f"- {label}: no run has both a drift speed and this frequency with an uncertainty (or, for the "
+                "periodogram, a significant peak): no fit.")
     k, error, n = fit
     return (f"- {label}: k = {number(k, 3)} ± {number(error, 2)} Hz per m/s over {n} runs (model tests "
             f"{MODEL_TESTS_HZ_PER_M_S}, study's DEM {STUDY_DEM_HZ_PER_M_S}).")
@@ -1017,7 +1044,11 @@ def write_across_runs(runs, folder):
             "amplification of the lock-in table below, these are the only numbers this script computes; the "
             "rest are read from each run's summary.json. A spectral frequency's sigma is half its resolution: "
             "Welch's (the window over 4, so about 4 cycles per segment with 10 in the window) or the "
-            "periodogram's (1 / the window).",
+            "periodogram's (1 / the window). The periodogram's fit takes only the runs whose peak is "
+            f"significant against red noise (a global chance below {100 * SIGNIFICANCE_LEVEL:g} % over the band "
+            "searched, `load_period.py`): the peak of a weak cycle moves between runs of one scene, and is not a "
+            "statistic of the run. Welch's dominant frequency is not tested; its segments are a quarter of the "
+            "window.",
             "\n".join(fit_text(label, fit) for (label, *_), fit in zip(FREQUENCIES, fits)),
             "![frequency_vs_speed.png](frequency_vs_speed.png)\n\n*Left: the load cycle's frequency, Welch's "
             "dominant and the periodogram's peak of Fx, against drift speed, the fitted lines through the origin, "
@@ -1033,7 +1064,9 @@ def write_across_runs(runs, folder):
     result = {"fit": "f = k v through the origin, weighted least squares; k and its standard error [Hz per m/s]",
               "model_tests_Hz_per_m_per_s": MODEL_TESTS_HZ_PER_M_S, "study_dem_Hz_per_m_per_s": STUDY_DEM_HZ_PER_M_S,
               "runs": [{"folder": r.folder, "drift_speed_m_per_s": r.drift_speed,
-                        "periodogram_frequency_Hz": r.periodogram_frequency(), "load_cycles": r.load_cycles()}
+                        "periodogram_frequency_Hz": r.periodogram_frequency(),
+                        "periodogram_significant": bool(r.significant_periodogram_frequency()),
+                        "load_cycles": r.load_cycles()}
                        for r in runs]}
     for key, fit in zip(("dominant_frequency", "breaking_events", "periodogram"), fits):
         result[key] = {"k_Hz_per_m_per_s": fit[0], "standard_error": fit[1], "runs": fit[2]} if fit else None
