@@ -16,7 +16,14 @@ reaches R at some bin of the band (the peak was searched for over the band), is 
 2000 series of the fitted process, each put through the same fit, so that the fit's own scatter
 and the taper's correlation of neighbouring bins are in it. A peak is significant where the
 global chance is below 5 %; only then is its frequency a statistic of the run. On red noise the
-test is conservative (2 of 100 series significant, `tests/cases/test_load_period.py`).
+test is conservative (1 of 100 series significant, `tests/cases/test_load_period.py`).
+
+The bands searched are drift distances per load cycle, so that one definition serves every
+speed v: a peak of the periodogram between v / 0.67 m and v / 0.04 m (0.3 to 5 Hz at 0.2 m/s),
+an autocorrelation lag between 0.06 m / v and 0.3 m / v (0.3 to 1.5 s at 0.2 m/s). The drift
+speed is the run's (summary.json) unless --speed=V gives it.
+
+    python3 cases/report/load_period.py RUN_DIR T0 [--speed=V]
 """
 import json
 import math
