@@ -72,10 +72,15 @@ def periodogram_peaks(t, x, speed, count=3):
     return [(refined(f, power, k), power[k] / power[peaks[0]]) for k in peaks], f[1]
 
 
+def per_drift(t, speed):
+    """(the samples of t in MEAN_DRIFT_M of drift, at least 1; the sampling interval [s])."""
+    dt = np.median(np.diff(t))
+    return max(1, int(round(MEAN_DRIFT_M / speed / dt))), dt
+
+
 def drift_means(t, x, speed):
     """(x's means over MEAN_DRIFT_M of drift less their mean, their interval [s])."""
-    dt = np.median(np.diff(t))
-    per_mean = max(1, int(round(MEAN_DRIFT_M / speed / dt)))
+    per_mean, dt = per_drift(t, speed)
     means = x[: x.size // per_mean * per_mean].reshape(-1, per_mean).mean(axis=1)
     return means - means.mean(), per_mean * dt
 
@@ -84,8 +89,7 @@ def drift_samples(t, x, speed):
     """(x low-passed and sampled every MEAN_DRIFT_M of drift, less its mean; the interval [s]): a
     zero-phase eighth-order Butterworth filter at 0.8 of the new Nyquist frequency first, so that
     the breaking events' power (tens of Hz) does not alias into the band."""
-    dt = np.median(np.diff(t))
-    per_sample = max(1, int(round(MEAN_DRIFT_M / speed / dt)))
+    per_sample, dt = per_drift(t, speed)
     if per_sample > 1:
         x = scipy.signal.sosfiltfilt(scipy.signal.butter(8, 0.8 / per_sample, output="sos"), x)
     samples = x[per_sample // 2::per_sample]

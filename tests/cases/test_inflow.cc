@@ -5,9 +5,8 @@
 // feeding as the uninterrupted run does (with a floating pusher); a row whose back has broken off
 // is not continued from it nor bonded across the gap, but a crack run to the back a little open
 // (up to dem::named_bond_gap_limit) is bonded across in the fed row; a fed row steps on from its
-// back by the
-// period along the drift and by the back's mean step across it, so that a row's spacing or kink,
-// once off, is not copied feed after feed.
+// back by the period along the drift and by the back's mean step across it, so that a row's
+// spacing or kink, once off, is not copied feed after feed.
 #include "cases/ice_sheet.h"
 #include "dem/inflow.h"
 #include "dem/input_error.h"

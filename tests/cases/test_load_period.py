@@ -16,6 +16,8 @@ import tempfile
 import numpy as np
 
 script = sys.argv[1]
+sys.path.insert(0, os.path.dirname(script))
+import load_period  # noqa: E402
 
 
 def write_run(folder, period, duration, speed=None):
@@ -47,8 +49,6 @@ def finds_its_period(period, duration, speed, options):
 def red_noise_found_significant(series):
     """How many of @p series seeded series of red noise alone, 8 s at 0.2 m/s sampled every
     0.5 ms, load_period's test finds significant."""
-    sys.path.insert(0, os.path.dirname(script))
-    import load_period
     dt, found = 5e-4, 0
     t = np.arange(0.0, 8.0, dt)
     for seed in range(series):
@@ -58,8 +58,6 @@ def red_noise_found_significant(series):
 
 
 def constant_series_is_refused():
-    sys.path.insert(0, os.path.dirname(script))
-    import load_period
     t = np.arange(0.0, 8.0, 5e-4)
     try:
         load_period.load_cycle(t, np.full(t.size, 3.0), 0.5, 0.2)
