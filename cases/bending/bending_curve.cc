@@ -22,6 +22,22 @@ namespace floe::cases::bending
           }
       return curve[peak].midspan_deflection;
     }
+
+    /// The largest secant flexural stress / pin displacement [Pa/m] of the samples before the
+    /// first broken bond: the beam's elastic loading rate; 0 when no sample has moved the pins.
+    double
+    elastic_loading_rate(const std::vector<BendingSample> &curve)
+    {
+      double rate = 0.0;
+      for (const BendingSample &s : curve)
+        {
+          if (s.broken_bonds > 0)
+            break;
+          if (s.pin_displacement > 0.0)
+            rate = std::max(rate, s.flexural_stress / s.pin_displacement);
+        }
+      return rate;
+    }
   } // namespace
 
   double
@@ -50,10 +66,19 @@ namespace floe::cases::bending
   BendingPeak
   find_peak(const std::vector<BendingSample> &curve)
   {
-    BendingPeak peak;
+    const double rate = elastic_loading_rate(curve);
+    BendingPeak  peak;
     for (std::size_t k = 0; k < curve.size(); ++k)
-      if (curve[k].flexural_stress > peak.stress)
-        peak = {k, curve[k].flexural_stress, curve[k].time, curve[k].midspan_deflection};
+      {
+        const BendingSample &s = curve[k];
+        if (!(s.flexural_stress > peak.stress))
+          continue;
+        const double pin_travel = k > 0 ? s.pin_displacement - curve[k - 1].pin_displacement : 0.0;
+        const bool   jolt = rate > 0.0 && peak.stress > 0.0 &&
+                          s.flexural_stress - peak.stress > quasi_static_rise_factor * rate * pin_travel;
+        if (!jolt)
+          peak = {k, s.flexural_stress, s.time, s.midspan_deflection};
+      }
     return peak;
   }
 

@@ -43,7 +43,7 @@ namespace floe::cases::bending
     std::size_t broken_bonds;
   };
 
-  /// The highest flexural stress of a curve, where it is.
+  /// The highest flexural stress of a curve's quasi-static part, where it is.
   struct BendingPeak
   {
     std::size_t index = 0;   ///< of the sample
@@ -52,7 +52,17 @@ namespace floe::cases::bending
     double      deflection = 0; ///< mid-span [m]
   };
 
+  /// The peak flexural strength: the highest stress the curve reaches no faster than twice the
+  /// beam's elastic loading rate. That rate is the largest secant flexural stress / pin
+  /// displacement before the first bond breaks; a new highest stress reached faster than twice it
+  /// from the one before is the dynamics of breaking, not strength (a rebound overshooting after
+  /// a bond breaks, or the broken beam's pieces jamming against the pins in the sample of its
+  /// collapse, which reached 1.7 times the quasi-static peak in a three-layer beam), and is
+  /// passed over. A curve without pin displacement has no rate: its highest stress.
   BendingPeak find_peak(const std::vector<BendingSample> &curve);
+
+  /// How much faster than the beam's elastic loading rate a new highest stress may be reached.
+  constexpr double quasi_static_rise_factor = 2.0;
 
   /// The highest flexural stress before the first bond broke: the beam's first crack. A beam
   /// of few layers may carry more after it (the peak), the broken bonds' pairs still pressing.

@@ -84,6 +84,36 @@ TEST(ApparentModulus, OfAnEulerBernoulliCurveIsItsModulus)
   EXPECT_EQ(find_peak(curve).index, 100u);
 }
 
+TEST(BendingPeak, AStressReachedInAJoltIsNotTheBeamsStrength)
+{
+  // A beam loaded at 1 kPa per um of pin travel breaks its first bond at 50 kPa, reloads, rebounds
+  // 7 kPa past its peak in one um, carries on to 58 kPa and, in the sample of its collapse,
+  // jolts to 100 kPa as its pieces jam against the pins (a three-layer beam's did to 1.7 times
+  // its quasi-static peak). The peak is the 58 kPa of the quasi-static curve: the rebound and
+  // the jolt rise faster than twice the elastic rate; each sample after the rebound rises 1 kPa.
+  std::vector<BendingSample> curve;
+  const auto add = [&curve](double stress_kpa, std::size_t broken) {
+    const double pin = 1e-6 * curve.size();
+    curve.push_back({0.01 * curve.size(), pin, pin, 0.0, 1e3 * stress_kpa, broken});
+  };
+  for (int k = 0; k <= 50; ++k)
+    add(k, 0);
+  for (double stress : {40.0, 43.0, 46.0, 49.0, 56.0})
+    add(stress, 1);
+  for (int k = 51; k <= 58; ++k)
+    add(k, 2);
+  add(100.0, 40);
+  add(0.0, 90);
+  const BendingPeak peak = find_peak(curve);
+  EXPECT_EQ(peak.index, curve.size() - 3);
+  EXPECT_DOUBLE_EQ(peak.stress, 58e3);
+  // Without the two jolts the peak is the curve's highest stress, wherever it is.
+  curve[55].flexural_stress = 50.5e3;
+  curve[64].flexural_stress = 58.5e3;
+  EXPECT_DOUBLE_EQ(find_peak(curve).stress, 58.5e3);
+  EXPECT_EQ(find_peak(curve).index, 64u);
+}
+
 TEST(BendingScene, TheKindIsReadFirstAndConeIsTheDefault)
 {
   EXPECT_EQ(cases::read_scene_kind("", {}), cases::SceneKind::cone);
