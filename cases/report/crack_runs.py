@@ -32,6 +32,7 @@ def main(argv):
         k = argv.index('--end'); end = float(argv[k + 1]); del argv[k:k + 2]
     out, title, runs = argv[0], argv[1], [a.rsplit(':', 1) for a in argv[2:]]
     fig, axes = plt.subplots(len(runs), 1, figsize=(9, 2.9 * len(runs)), sharex=True, sharey=True, squeeze=False)
+    twins = []
     for ax, (folder, label) in zip(axes[:, 0], runs):
         _, cracks = table(folder, 'cracks.csv')
         header, forces = table(folder, 'forces.csv')
@@ -46,7 +47,13 @@ def main(argv):
         f = forces[forces[:, 0] <= t_end]
         twin.plot(f[:, 0], f[:, header.index('Fx_N')], color='k', lw=0.7)
         twin.set_ylabel('Fx on the cone [N]')
+        twins.append(twin)
         fig.colorbar(sc, ax=twin, pad=0.12, label='y [m]')
+    # One force scale for every run, so that their loads compare by eye.
+    low = min(t.get_ylim()[0] for t in twins)
+    high = max(t.get_ylim()[1] for t in twins)
+    for twin in twins:
+        twin.set_ylim(low, high)
     axes[-1, 0].set_xlabel('t [s]')
     fig.suptitle(title)
     fig.tight_layout()
