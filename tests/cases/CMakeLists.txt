@@ -38,3 +38,6 @@ set_tests_properties(cases.APairedWindowGivesTheDifferenceOfTwoRunsWithItsUncert
 add_test(NAME cases.TheBrokenPiecesOfAFrameAreItsUnbondedSetsWithTheirLengthAndBuoyancy
          COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_pieces.py ${PROJECT_SOURCE_DIR}/cases/report/pieces.py)
 set_tests_properties(cases.TheBrokenPiecesOfAFrameAreItsUnbondedSetsWithTheirLengthAndBuoyancy PROPERTIES LABELS fast TIMEOUT 120)
+add_test(NAME cases.TheBlockMeansOfALoadThatSettlesShowItsRiseAndItsLevel
+         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_block_means.py ${PROJECT_SOURCE_DIR}/cases/report/block_means.py)
+set_tests_properties(cases.TheBlockMeansOfALoadThatSettlesShowItsRiseAndItsLevel PROPERTIES LABELS fast TIMEOUT 120)
