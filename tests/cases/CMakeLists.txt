@@ -41,3 +41,6 @@ set_tests_properties(cases.TheBrokenPiecesOfAFrameAreItsUnbondedSetsWithTheirLen
 add_test(NAME cases.TheBlockMeansOfALoadThatSettlesShowItsRiseAndItsLevel
          COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_block_means.py ${PROJECT_SOURCE_DIR}/cases/report/block_means.py)
 set_tests_properties(cases.TheBlockMeansOfALoadThatSettlesShowItsRiseAndItsLevel PROPERTIES LABELS fast TIMEOUT 120)
+add_test(NAME cases.TheFirstFailureOfARunIsItsFirstBrokenBondsAndTheLoadUpToThem
+         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_first_failure.py ${PROJECT_SOURCE_DIR}/cases/report/first_failure.py)
+set_tests_properties(cases.TheFirstFailureOfARunIsItsFirstBrokenBondsAndTheLoadUpToThem PROPERTIES LABELS fast TIMEOUT 120)
