@@ -107,7 +107,7 @@ namespace floe::dem
     const std::pair<double, std::string> candidates[] = {
       {rayleigh_fraction * limits.rayleigh, "Rayleigh (0.2 dt_R)"},
       {contact_time_fraction * limits.contact, contact_name},
-      {bond_fraction * limits.bond, "bond stiffness (0.5 * the edge 2/omega_max)"}};
+      {bond_fraction * limits.bond, "bond stiffness (0.75 * the edge 2/omega_max)"}};
     for (const auto &[value, name] : candidates)
       if (value < limits.bound)
         {

@@ -17,10 +17,14 @@ namespace floe::dem
   /// t_c = pi / sqrt(k_n/m* - gamma^2): ten steps per collision, as for Hertz); the
   /// bond limit is the linear stability limit 2 / omega_max of velocity Verlet
   /// (dem/bond/bond_frequency.h), so a fraction of 1 is the edge of stability of the undamped
-  /// lattice, and 0.5 leaves room for the damping and the contact stiffness acting with it.
+  /// lattice. 0.75 of it makes the default step (0.8 of the bound) 0.6 x 2/omega_max: the step
+  /// that held on the study's walled sheet at all four speeds and gave the loads of 0.25 x and
+  /// 0.4 x in the time-step ladders (validation/time_step_ladder_1m_0.20, _1m_walls_0.08) and
+  /// the bending calibration's peak within 0.07 %; 0.8 x broke a walled window's back
+  /// (validation/still_water_2m_0.20_dt08), so a fraction of the bound above 0.8 is untested.
   constexpr double rayleigh_fraction    = 0.2;
   constexpr double contact_time_fraction = 0.1;
-  constexpr double bond_fraction        = 0.5;
+  constexpr double bond_fraction        = 0.75;
   /// omega_max is the Lanczos estimate times this factor [-] (it approaches the true value from
   /// below, within 1 % when it stops), capped by the rigorous bond-by-bond bound.
   constexpr double bond_frequency_safety = 1.05;

@@ -276,7 +276,9 @@ TEST(Inflow, AFloatingPusherOrAPlatesRowsAreFedWhereTheyAreNow)
             }
         }
       EXPECT_LT(worst, 1e-9);
-      EXPECT_LT(off_plate, 1e-12);
+      // The particle's x and its plate's are advanced apart, x += v dt each, with their own
+      // round-off: about 1e-16 m a step over some 10^5 steps (1.1e-12 m seen at 8.98 us).
+      EXPECT_LT(off_plate, 1e-11);
       EXPECT_EQ(n_on_plates > 0, pusher == dem::Motion::plate);
     }
 }

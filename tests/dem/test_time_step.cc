@@ -70,8 +70,9 @@ TEST(TimeStep, DefaultSceneIceGetsItsStepFromTheSharpBondEstimate)
   // The ice of cases/demo_cone.prm: a 0.5 m x 0.5 m HCP sheet of 2 layers of 12.3 mm spheres,
   // E = 0.1 GPa, nu = 0.3, rho = 900, the default bonds, v_max = 1 m/s. The bond limit binds;
   // omega_max is 1.05 x the Lanczos estimate (the bond-by-bond bound, which would cap it, is
-  // higher), and the default step is 0.8 x 0.5 x 2 / omega_max = 5.99 us (4.51 us with the
-  // former per-particle Gershgorin bound); 1 % leaves room for where the estimate stops.
+  // higher), and the default step is 0.8 x 0.75 x 2 / omega_max = 8.98 us (0.8 x 0.5 x: 5.99 us
+  // before the time-step ladders; 4.51 us with the former per-particle Gershgorin bound); 1 %
+  // leaves room for where the estimate stops.
   HcpSheetParameters sheet;
   sheet.width = sheet.length = 0.5;
   sheet.particle_diameter    = 0.0123;
@@ -85,12 +86,12 @@ TEST(TimeStep, DefaultSceneIceGetsItsStepFromTheSharpBondEstimate)
 
   const TimeStepLimits &limits   = system.time_step_limits();
   const double          estimate = estimate_bond_frequency(system.particles(), system.bonds());
-  EXPECT_EQ(limits.binding, "bond stiffness (0.5 * the edge 2/omega_max)");
+  EXPECT_EQ(limits.binding, "bond stiffness (0.75 * the edge 2/omega_max)");
   EXPECT_LT(bond_frequency_safety * estimate,
             bond_frequency_bound(system.particles(), system.bonds()));
   EXPECT_DOUBLE_EQ(limits.bond, 2.0 / (bond_frequency_safety * estimate));
   EXPECT_DOUBLE_EQ(system.time_step(), default_step_fraction * bond_fraction * limits.bond);
-  EXPECT_NEAR(system.time_step(), 5.99e-6, 0.01 * 5.99e-6);
+  EXPECT_NEAR(system.time_step(), 8.98e-6, 0.01 * 8.98e-6);
   RecordProperty("default_time_step", std::to_string(system.time_step()));
 
   // A step in seconds may go past the bound up to the undamped lattice's edge 2 / omega_max (for
