@@ -26,21 +26,15 @@ floe_script_test(ARunDoneWritesItsFinalState fast final_state.sh)
 floe_script_test(TheReportOfAFlexibleRunAndItsRigidTwinRenders fast flexible_report.sh)
 floe_script_test(DefaultSceneBreaksTheIceWithCroasdaleLoads long default_scene_loads.sh)
 floe_script_test(AStiffHeavyFlexibleConeGivesTheRigidConesLoads long stiff_structure_is_rigid.sh)
-add_test(NAME cases.TheLoadPeriodOfASawToothIsItsPeriod
-         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_load_period.py ${PROJECT_SOURCE_DIR}/cases/report/load_period.py)
-set_tests_properties(cases.TheLoadPeriodOfASawToothIsItsPeriod PROPERTIES LABELS fast TIMEOUT 120)
-add_test(NAME cases.TheLoadFrequencyAcrossSpeedsIsFittedFromEachRunsPeriodogram
-         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_across_runs_period.py ${PROJECT_SOURCE_DIR}/cases/report/floe_report.py)
-set_tests_properties(cases.TheLoadFrequencyAcrossSpeedsIsFittedFromEachRunsPeriodogram PROPERTIES LABELS fast TIMEOUT 120)
-add_test(NAME cases.APairedWindowGivesTheDifferenceOfTwoRunsWithItsUncertainty
-         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_paired_window.py ${PROJECT_SOURCE_DIR}/cases/report/paired_window.py)
-set_tests_properties(cases.APairedWindowGivesTheDifferenceOfTwoRunsWithItsUncertainty PROPERTIES LABELS fast TIMEOUT 120)
-add_test(NAME cases.TheBrokenPiecesOfAFrameAreItsUnbondedSetsWithTheirLengthAndBuoyancy
-         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_pieces.py ${PROJECT_SOURCE_DIR}/cases/report/pieces.py)
-set_tests_properties(cases.TheBrokenPiecesOfAFrameAreItsUnbondedSetsWithTheirLengthAndBuoyancy PROPERTIES LABELS fast TIMEOUT 120)
-add_test(NAME cases.TheBlockMeansOfALoadThatSettlesShowItsRiseAndItsLevel
-         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_block_means.py ${PROJECT_SOURCE_DIR}/cases/report/block_means.py)
-set_tests_properties(cases.TheBlockMeansOfALoadThatSettlesShowItsRiseAndItsLevel PROPERTIES LABELS fast TIMEOUT 120)
-add_test(NAME cases.TheFirstFailureOfARunIsItsFirstBrokenBondsAndTheLoadUpToThem
-         COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_first_failure.py ${PROJECT_SOURCE_DIR}/cases/report/first_failure.py)
-set_tests_properties(cases.TheFirstFailureOfARunIsItsFirstBrokenBondsAndTheLoadUpToThem PROPERTIES LABELS fast TIMEOUT 120)
+# A test of a report script: TEST (in this folder) run on cases/report/SCRIPT, fast.
+function(floe_report_script_test name test script)
+  add_test(NAME cases.${name}
+           COMMAND ${FLOE_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${test} ${PROJECT_SOURCE_DIR}/cases/report/${script})
+  set_tests_properties(cases.${name} PROPERTIES LABELS fast TIMEOUT 120)
+endfunction()
+floe_report_script_test(TheLoadPeriodOfASawToothIsItsPeriod test_load_period.py load_period.py)
+floe_report_script_test(TheLoadFrequencyAcrossSpeedsIsFittedFromEachRunsPeriodogram test_across_runs_period.py floe_report.py)
+floe_report_script_test(APairedWindowGivesTheDifferenceOfTwoRunsWithItsUncertainty test_paired_window.py paired_window.py)
+floe_report_script_test(TheBrokenPiecesOfAFrameAreItsUnbondedSetsWithTheirLengthAndBuoyancy test_pieces.py pieces.py)
+floe_report_script_test(TheBlockMeansOfALoadThatSettlesShowItsRiseAndItsLevel test_block_means.py block_means.py)
+floe_report_script_test(TheFirstFailureOfARunIsItsFirstBrokenBondsAndTheLoadUpToThem test_first_failure.py first_failure.py)
