@@ -15,7 +15,7 @@ import numpy as np
 from force_series import complete_rows
 
 
-def blocks(t, values, t0, length):
+def blocks(t, t0, length):
     """[(start, end, mask)] of the whole blocks [start, start + length) from t0 within t's span."""
     starts = np.arange(t0, t[-1] - length + 1e-9, length)
     return [(s, s + length, (t >= s) & (t < s + length)) for s in starts]
@@ -26,7 +26,7 @@ def block_rows(folder, t0, length):
     a = complete_rows(folder)
     t, fx, fz, particles = a[:, 0], a[:, 1], a[:, 3], a[:, -1]
     rows = []
-    for start, end, m in blocks(t, fx, t0, length):
+    for start, end, m in blocks(t, t0, length):
         rows.append(f"| {os.path.basename(os.path.normpath(folder))} | {start:.2f} to {end:.2f} | "
                     f"{fx[m].mean():.2f} | {fx[m].std():.2f} | {fx[m].max():.1f} | "
                     f"{fz[m].mean():.2f} | {fz[m].std():.2f} | {fz[m].max():.1f} | {particles[m].mean():.0f} |")
@@ -44,7 +44,10 @@ def main():
     print("| run | block [s] | Fx mean [N] | Fx std [N] | Fx max [N] | Fz mean [N] | Fz std [N] | Fz max [N] | particles |")
     print("|---|---|---|---|---|---|---|---|---|")
     for run in args.runs:
-        print("\n".join(block_rows(run, args.t0, args.length)))
+        try:
+            print("\n".join(block_rows(run, args.t0, args.length)))
+        except FileNotFoundError as error:
+            parser.error(f"{run} is not a run folder: {error}")
 
 
 if __name__ == "__main__":
